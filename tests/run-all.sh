@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Every test of the project, as CI runs it: formatting, clippy, the Rust tests in release,
+# then the FMU's tests (header drift, fmpy, C and C++ harnesses) in tests/fmu.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+echo "== cargo fmt --check"
+cargo fmt --all -- --check
+
+echo "== cargo clippy (warnings are errors)"
+cargo clippy --release --all-targets -- -D warnings
+
+echo "== rustdoc (warnings are errors)"
+RUSTDOCFLAGS="-D warnings" cargo doc --release --no-deps --quiet
+
+echo "== cargo test --release"
+cargo test --release
+
+if [ -f tests/fmu.sh ]; then
+    echo "== FMU tests"
+    bash tests/fmu.sh
+fi
+echo "== all tests passed"
