@@ -116,7 +116,12 @@ mod tests {
             // Trailing edge of shell i is at the leading edge of shell i−1.
             let prev = (i + n - 1) % n;
             let te = g.angle(i, g.length);
-            let le_prev = g.angle(prev, 0.0) + if i == 0 { -2.0 * std::f64::consts::PI } else { 0.0 };
+            let le_prev = g.angle(prev, 0.0)
+                + if i == 0 {
+                    -2.0 * std::f64::consts::PI
+                } else {
+                    0.0
+                };
             assert!((te - le_prev).abs() < 1e-12, "shell {i}: {te} vs {le_prev}");
             assert!((te - g.trailing_edge_angle(i)).abs() < 1e-12);
             let film = |theta: f64| {

@@ -130,9 +130,17 @@ mod tests {
             assert!(mesh.nodes.windows(2).all(|w| w[1] > w[0]));
             let first = mesh.interval(0);
             let last = mesh.interval(intervals - 1);
-            assert!(first / last > 3.0 && first / last < 5.5, "J={intervals}: {}", first / last);
+            assert!(
+                first / last > 3.0 && first / last < 5.5,
+                "J={intervals}: {}",
+                first / last
+            );
             let bound = if intervals >= 20 { 1.15 } else { 1.4 };
-            assert!(mesh.max_neighbour_ratio() < bound, "J={intervals}: {}", mesh.max_neighbour_ratio());
+            assert!(
+                mesh.max_neighbour_ratio() < bound,
+                "J={intervals}: {}",
+                mesh.max_neighbour_ratio()
+            );
             let total: f64 = mesh.weights.iter().sum();
             assert!((total - 3.0).abs() < 1e-13);
         }

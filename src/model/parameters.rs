@@ -242,7 +242,8 @@ impl Parameters {
         )?;
         self.solver.validate()?;
         // x' = R γ/(γ+δ) must be a mesh node with at least two intervals on either side.
-        let lead = super::mesh::contact_node(self.intervals, self.gamma_fraction, self.mesh_grading);
+        let lead =
+            super::mesh::contact_node(self.intervals, self.gamma_fraction, self.mesh_grading);
         if lead < 2 || self.intervals - lead.min(self.intervals) < 2 {
             return Err(ParameterError {
                 name: "intervals",
