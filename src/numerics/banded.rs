@@ -1,0 +1,396 @@
+//! Banded matrices and their LU factorisation with partial pivoting (paper, section 3: "a
+//! banded LU decomposition technique with partial pivoting which takes advantage of the
+//! structure of A and can be used on multiple right-hand sides. The matrix A is stored as
+//! column vectors, diagonally down the band").
+//!
+//! Storage is LAPACK's general band layout (as in `dgbtrf`): column j is a contiguous vector
+//! of `2·kl + ku + 1` entries running diagonally down the band, element (i, j) at row
+//! `kl + ku + i − j` of that vector. The top `kl` rows of each column are room for the fill-in
+//! that row interchanges bring into U, whose upper bandwidth grows to `kl + ku`.
+
+use std::fmt;
+
+/// A square matrix with `kl` sub-diagonals and `ku` super-diagonals.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BandMatrix {
+    n: usize,
+    kl: usize,
+    ku: usize,
+    /// Entries per stored column: 2·kl + ku + 1.
+    ld: usize,
+    data: Vec<f64>,
+}
+
+/// The factorisation failed: a column had no nonzero pivot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SingularMatrix {
+    /// The column (from 0) where elimination found only zeros.
+    pub column: usize,
+}
+
+impl fmt::Display for SingularMatrix {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "banded matrix is singular: no pivot in column {}",
+            self.column
+        )
+    }
+}
+
+impl std::error::Error for SingularMatrix {}
+
+impl BandMatrix {
+    /// The n × n zero matrix with bandwidths `kl` (below) and `ku` (above the diagonal).
+    pub fn zeros(n: usize, kl: usize, ku: usize) -> Self {
+        let ld = 2 * kl + ku + 1;
+        BandMatrix {
+            n,
+            kl,
+            ku,
+            ld,
+            data: vec![0.0; ld * n],
+        }
+    }
+
+    /// Order n.
+    pub fn order(&self) -> usize {
+        self.n
+    }
+
+    /// Number of sub-diagonals.
+    pub fn lower_bandwidth(&self) -> usize {
+        self.kl
+    }
+
+    /// Number of super-diagonals.
+    pub fn upper_bandwidth(&self) -> usize {
+        self.ku
+    }
+
+    /// Whether (i, j) lies inside the band.
+    pub fn in_band(&self, i: usize, j: usize) -> bool {
+        i < self.n && j < self.n && i <= j + self.kl && j <= i + self.ku
+    }
+
+    #[inline]
+    fn at(&self, i: usize, j: usize) -> usize {
+        debug_assert!(
+            self.in_band(i, j),
+            "({i}, {j}) outside band kl={} ku={}",
+            self.kl,
+            self.ku
+        );
+        j * self.ld + self.kl + self.ku + i - j
+    }
+
+    /// Entry (i, j); zero outside the band.
+    pub fn get(&self, i: usize, j: usize) -> f64 {
+        if self.in_band(i, j) {
+            self.data[self.at(i, j)]
+        } else {
+            0.0
+        }
+    }
+
+    /// Sets entry (i, j), which must lie inside the band.
+    #[inline]
+    pub fn set(&mut self, i: usize, j: usize, value: f64) {
+        let k = self.at(i, j);
+        self.data[k] = value;
+    }
+
+    /// Adds to entry (i, j), which must lie inside the band.
+    #[inline]
+    pub fn add(&mut self, i: usize, j: usize, value: f64) {
+        let k = self.at(i, j);
+        self.data[k] += value;
+    }
+
+    /// Sets every entry to zero, keeping the storage.
+    pub fn clear(&mut self) {
+        self.data.fill(0.0);
+    }
+
+    /// Makes `self` a copy of `other` of the same shape, without allocating.
+    pub fn copy_from(&mut self, other: &BandMatrix) {
+        assert_eq!(
+            (self.n, self.kl, self.ku),
+            (other.n, other.kl, other.ku),
+            "band shapes differ"
+        );
+        self.data.copy_from_slice(&other.data);
+    }
+
+    /// y = A x.
+    pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
+        assert_eq!(x.len(), self.n);
+        assert_eq!(y.len(), self.n);
+        y.fill(0.0);
+        for (j, &xj) in x.iter().enumerate() {
+            let lo = j.saturating_sub(self.ku);
+            let hi = (j + self.kl).min(self.n - 1);
+            for (i, yi) in y.iter_mut().enumerate().take(hi + 1).skip(lo) {
+                *yi += self.data[self.at(i, j)] * xj;
+            }
+        }
+    }
+}
+
+/// The LU factors of a [`BandMatrix`] with the row interchanges of partial pivoting:
+/// P A = L U, L unit lower with bandwidth kl, U upper with bandwidth kl + ku.
+/// Factor once, then [`BandLu::solve`] any number of right-hand sides.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BandLu {
+    factors: BandMatrix,
+    /// pivots[k]: the row interchanged with row k at step k.
+    pivots: Vec<usize>,
+}
+
+impl BandLu {
+    /// Factors a copy of `a`.
+    pub fn factor(a: &BandMatrix) -> Result<BandLu, SingularMatrix> {
+        let mut lu = BandLu {
+            factors: a.clone(),
+            pivots: vec![0; a.n],
+        };
+        lu.eliminate()?;
+        Ok(lu)
+    }
+
+    /// Factors `a` into this factorisation's storage; `a` must have the shape the
+    /// factorisation was made for. Does not allocate.
+    pub fn refactor(&mut self, a: &BandMatrix) -> Result<(), SingularMatrix> {
+        self.factors.copy_from(a);
+        self.eliminate()
+    }
+
+    /// Order n.
+    pub fn order(&self) -> usize {
+        self.factors.n
+    }
+
+    /// Gaussian elimination with partial pivoting inside the band (LAPACK's `dgbtf2`).
+    fn eliminate(&mut self) -> Result<(), SingularMatrix> {
+        let BandMatrix {
+            n,
+            kl,
+            ku,
+            ld,
+            ref mut data,
+        } = self.factors;
+        let kv = kl + ku;
+        // The fill rows above the original band start as zero.
+        for j in 0..n {
+            data[j * ld..j * ld + kl].fill(0.0);
+        }
+        // Index of (i, j) in the storage.
+        let at = |i: usize, j: usize| j * ld + kv + i - j;
+        // ju: the last column touched by the rows interchanged so far.
+        let mut ju = 0usize;
+        for k in 0..n {
+            let km = kl.min(n - 1 - k);
+            // Pivot: the largest entry of column k on or below the diagonal.
+            let col = at(k, k);
+            let mut p = 0;
+            let mut best = data[col].abs();
+            for r in 1..=km {
+                let v = data[col + r].abs();
+                if v > best {
+                    best = v;
+                    p = r;
+                }
+            }
+            self.pivots[k] = k + p;
+            if best == 0.0 || !best.is_finite() {
+                return Err(SingularMatrix { column: k });
+            }
+            ju = ju.max((k + ku + p).min(n - 1));
+            if p != 0 {
+                for j in k..=ju {
+                    data.swap(at(k, j), at(k + p, j));
+                }
+            }
+            if km == 0 {
+                continue;
+            }
+            let inv = 1.0 / data[col];
+            for r in 1..=km {
+                data[col + r] *= inv;
+            }
+            // Rank-one update of the trailing block, column by column (contiguous).
+            for j in k + 1..=ju {
+                let ukj = data[at(k, j)];
+                if ukj == 0.0 {
+                    continue;
+                }
+                let base = at(k + 1, j);
+                for r in 0..km {
+                    data[base + r] -= data[col + 1 + r] * ukj;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Solves A x = b in place (b becomes x).
+    pub fn solve(&self, b: &mut [f64]) {
+        let BandMatrix {
+            n,
+            kl,
+            ku,
+            ld,
+            ref data,
+        } = self.factors;
+        assert_eq!(b.len(), n, "right-hand side has the wrong length");
+        let kv = kl + ku;
+        // Forward: apply the interchanges and L.
+        for k in 0..n {
+            let p = self.pivots[k];
+            if p != k {
+                b.swap(k, p);
+            }
+            let bk = b[k];
+            if bk != 0.0 {
+                let km = kl.min(n - 1 - k);
+                let col = k * ld + kv;
+                for r in 1..=km {
+                    b[k + r] -= data[col + r] * bk;
+                }
+            }
+        }
+        // Backward: U, stored with upper bandwidth kl + ku.
+        for k in (0..n).rev() {
+            let col = k * ld + kv;
+            b[k] /= data[col];
+            let bk = b[k];
+            if bk != 0.0 {
+                let top = k.saturating_sub(kv);
+                for i in top..k {
+                    b[i] -= data[col - (k - i)] * bk;
+                }
+            }
+        }
+    }
+
+    /// Solves A X = B for several right-hand sides, each a slice of length n.
+    pub fn solve_many<'a>(&self, columns: impl IntoIterator<Item = &'a mut [f64]>) {
+        for b in columns {
+            self.solve(b);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{DMatrix, DVector};
+
+    /// A deterministic pseudo-random sequence (xorshift), for repeatable test matrices.
+    fn lcg(seed: &mut u64) -> f64 {
+        *seed ^= *seed << 13;
+        *seed ^= *seed >> 7;
+        *seed ^= *seed << 17;
+        (*seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+
+    /// A random banded matrix whose diagonal is small, so that partial pivoting must swap.
+    fn random_band(n: usize, kl: usize, ku: usize, seed: &mut u64) -> (BandMatrix, DMatrix<f64>) {
+        let mut band = BandMatrix::zeros(n, kl, ku);
+        let mut dense = DMatrix::zeros(n, n);
+        for i in 0..n {
+            for j in i.saturating_sub(kl)..=(i + ku).min(n - 1) {
+                let v = if i == j { 1e-3 * lcg(seed) } else { lcg(seed) };
+                band.set(i, j, v);
+                dense[(i, j)] = v;
+            }
+        }
+        (band, dense)
+    }
+
+    #[test]
+    fn banded_lu_matches_dense_lu_on_matrices_that_need_pivoting() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15;
+        for &(n, kl, ku) in &[
+            (1, 0, 0),
+            (5, 1, 1),
+            (30, 7, 5),
+            (64, 3, 9),
+            (164, 7, 5),
+            (40, 0, 4),
+            (40, 4, 0),
+        ] {
+            let (band, dense) = random_band(n, kl, ku, &mut seed);
+            let lu = BandLu::factor(&band).unwrap();
+            // The diagonal is tiny: at least one interchange must have happened.
+            if n > 1 && kl > 0 {
+                assert!(lu.pivots.iter().enumerate().any(|(k, &p)| p != k));
+            }
+            let rhs: Vec<f64> = (0..n).map(|_| lcg(&mut seed)).collect();
+            let mut x = rhs.clone();
+            lu.solve(&mut x);
+            let reference = dense
+                .clone()
+                .lu()
+                .solve(&DVector::from_vec(rhs.clone()))
+                .unwrap();
+            let scale = reference.amax().max(1.0);
+            for i in 0..n {
+                assert!(
+                    (x[i] - reference[i]).abs() <= 1e-10 * scale,
+                    "n={n} kl={kl} ku={ku} i={i}: {} vs {}",
+                    x[i],
+                    reference[i]
+                );
+            }
+            // And the residual of the banded solution itself.
+            let mut ax = vec![0.0; n];
+            band.mul_vec(&x, &mut ax);
+            for i in 0..n {
+                assert!((ax[i] - rhs[i]).abs() <= 1e-10 * scale);
+            }
+        }
+    }
+
+    #[test]
+    fn one_factorisation_serves_many_right_hand_sides_and_refactor_reuses_storage() {
+        let mut seed = 42;
+        let (band, dense) = random_band(50, 6, 4, &mut seed);
+        let mut lu = BandLu::factor(&BandMatrix::zeros(50, 6, 4).clone_with_identity()).unwrap();
+        lu.refactor(&band).unwrap();
+        let mut columns: Vec<Vec<f64>> = (0..3)
+            .map(|_| (0..50).map(|_| lcg(&mut seed)).collect())
+            .collect();
+        let originals = columns.clone();
+        lu.solve_many(columns.iter_mut().map(|c| c.as_mut_slice()));
+        let dense_lu = dense.lu();
+        for (x, b) in columns.iter().zip(&originals) {
+            let reference = dense_lu.solve(&DVector::from_vec(b.clone())).unwrap();
+            for i in 0..50 {
+                assert!((x[i] - reference[i]).abs() < 1e-10 * reference.amax().max(1.0));
+            }
+        }
+    }
+
+    #[test]
+    fn a_singular_matrix_is_reported_with_its_column() {
+        let mut band = BandMatrix::zeros(4, 1, 1);
+        band.set(0, 0, 1.0);
+        band.set(1, 1, 1.0);
+        band.set(3, 3, 1.0);
+        // Column 2 is all zero.
+        assert_eq!(
+            BandLu::factor(&band).unwrap_err(),
+            SingularMatrix { column: 2 }
+        );
+    }
+
+    impl BandMatrix {
+        fn clone_with_identity(mut self) -> Self {
+            for i in 0..self.n {
+                self.set(i, i, 1.0);
+            }
+            self
+        }
+    }
+}

@@ -1,0 +1,312 @@
+//! The bordered block system of the paper's Newton step (section 3, eqs. (18) and (19)):
+//!
+//! ```text
+//! [ A  B ] [x₁]   [c]
+//! [ P  Q ] [x₂] = [d],     A = diag(A₁, …, A_m), each A_i banded.
+//! ```
+//!
+//! Solved by the Schur complement, as the paper lists it:
+//! 1. solve A z = c, 2. solve A W = B, 3. solve (Q − P W) x₂ = d − P z, 4. x₁ = z − W x₂.
+//! Each A_i is factored once by banded LU and serves all its right-hand sides; the small dense
+//! system of step 3 is solved by nalgebra's LU with partial pivoting.
+//!
+//! B and P are sparse: block i couples to the border through a few columns of B (each stored
+//! as a dense vector over the block, possibly shared by several border columns that have the
+//! same entries) and a few rows of P (stored as index/value pairs).
+
+use super::banded::{BandLu, BandMatrix, SingularMatrix};
+use nalgebra::{DMatrix, DVector};
+use std::fmt;
+
+/// A column of B restricted to one block: the same `values` stand in each border column of
+/// `columns` (for example, a film equation depends alike on the shaft position x_S and on
+/// the shell position ξ_t, so A⁻¹ of that column is computed once).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Coupling {
+    /// Border columns (indices into x₂) that this vector belongs to.
+    pub columns: Vec<usize>,
+    /// Entries over the block's rows.
+    pub values: Vec<f64>,
+}
+
+/// A row of P restricted to one block: border row `row` has `entries` (block index, value).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BorderRow {
+    /// The border row (index into x₂).
+    pub row: usize,
+    /// (index within the block, value).
+    pub entries: Vec<(usize, f64)>,
+}
+
+/// One diagonal block with its couplings to the border.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Block {
+    /// A_i.
+    pub matrix: BandMatrix,
+    /// The nonzero columns of B in this block's rows.
+    pub couplings: Vec<Coupling>,
+    /// The nonzero rows of P in this block's columns.
+    pub border_rows: Vec<BorderRow>,
+}
+
+/// Why the bordered solve failed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BorderedError {
+    /// A diagonal block is singular.
+    SingularBlock {
+        /// Which block.
+        block: usize,
+        /// Where its elimination stopped.
+        cause: SingularMatrix,
+    },
+    /// The Schur complement Q − P A⁻¹ B is singular.
+    SingularSchur,
+}
+
+impl fmt::Display for BorderedError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            BorderedError::SingularBlock { block, cause } => {
+                write!(f, "block {block}: {cause}")
+            }
+            BorderedError::SingularSchur => write!(f, "the Schur complement is singular"),
+        }
+    }
+}
+
+impl std::error::Error for BorderedError {}
+
+/// The whole matrix [A B; P Q] and the work space of its Schur-complement solve.
+#[derive(Debug, Clone)]
+pub struct BorderedSystem {
+    /// The diagonal blocks of A with their parts of B and P.
+    pub blocks: Vec<Block>,
+    /// Q, the border's own square block.
+    pub corner: DMatrix<f64>,
+    factors: Vec<BandLu>,
+    /// A_i⁻¹ of each coupling vector, per block.
+    solved: Vec<Vec<Vec<f64>>>,
+    schur: DMatrix<f64>,
+}
+
+impl BorderedSystem {
+    /// A system of zero blocks of the given order and bandwidths, with a border of size
+    /// `border`. Couplings and border rows are to be pushed by the caller.
+    pub fn new(block_orders: &[usize], kl: usize, ku: usize, border: usize) -> Self {
+        let blocks: Vec<Block> = block_orders
+            .iter()
+            .map(|&n| Block {
+                matrix: BandMatrix::zeros(n, kl, ku),
+                couplings: Vec::new(),
+                border_rows: Vec::new(),
+            })
+            .collect();
+        let factors = blocks
+            .iter()
+            .map(|b| {
+                let mut identity = b.matrix.clone();
+                for i in 0..identity.order() {
+                    identity.set(i, i, 1.0);
+                }
+                BandLu::factor(&identity).expect("the identity is regular")
+            })
+            .collect();
+        BorderedSystem {
+            solved: vec![Vec::new(); blocks.len()],
+            blocks,
+            corner: DMatrix::zeros(border, border),
+            factors,
+            schur: DMatrix::zeros(border, border),
+        }
+    }
+
+    /// Size of the border, dim x₂.
+    pub fn border(&self) -> usize {
+        self.corner.nrows()
+    }
+
+    /// Total order of the system.
+    pub fn order(&self) -> usize {
+        self.blocks.iter().map(|b| b.matrix.order()).sum::<usize>() + self.border()
+    }
+
+    /// Factors every A_i and forms the Schur complement S = Q − P A⁻¹ B.
+    pub fn factor(&mut self) -> Result<(), BorderedError> {
+        self.schur.copy_from(&self.corner);
+        for (index, block) in self.blocks.iter().enumerate() {
+            let lu = &mut self.factors[index];
+            lu.refactor(&block.matrix)
+                .map_err(|cause| BorderedError::SingularBlock {
+                    block: index,
+                    cause,
+                })?;
+            let solved = &mut self.solved[index];
+            solved.resize(block.couplings.len(), Vec::new());
+            for (w, coupling) in solved.iter_mut().zip(&block.couplings) {
+                w.clear();
+                w.extend_from_slice(&coupling.values);
+                lu.solve(w);
+            }
+            for border_row in &block.border_rows {
+                for (w, coupling) in solved.iter().zip(&block.couplings) {
+                    let dot: f64 = border_row.entries.iter().map(|&(k, v)| v * w[k]).sum();
+                    for &column in &coupling.columns {
+                        self.schur[(border_row.row, column)] -= dot;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Solves the system for the right-hand side `rhs` = [c; d] in place, after
+    /// [`BorderedSystem::factor`].
+    pub fn solve(&self, rhs: &mut [f64]) -> Result<(), BorderedError> {
+        assert_eq!(
+            rhs.len(),
+            self.order(),
+            "right-hand side has the wrong length"
+        );
+        let mesh_len = self.order() - self.border();
+        let (c, d) = rhs.split_at_mut(mesh_len);
+        // Steps 1 and the right-hand side of step 3: z = A⁻¹c, d − P z.
+        let mut reduced = DVector::from_column_slice(d);
+        let mut offset = 0;
+        for (index, block) in self.blocks.iter().enumerate() {
+            let n = block.matrix.order();
+            let z = &mut c[offset..offset + n];
+            self.factors[index].solve(z);
+            for border_row in &block.border_rows {
+                let dot: f64 = border_row.entries.iter().map(|&(k, v)| v * z[k]).sum();
+                reduced[border_row.row] -= dot;
+            }
+            offset += n;
+        }
+        // Step 3: the small dense system.
+        let lu = self.schur.clone().lu();
+        if !lu.solve_mut(&mut reduced) {
+            return Err(BorderedError::SingularSchur);
+        }
+        if reduced.iter().any(|v| !v.is_finite()) {
+            return Err(BorderedError::SingularSchur);
+        }
+        d.copy_from_slice(reduced.as_slice());
+        // Step 4: x₁ = z − W x₂.
+        let mut offset = 0;
+        for (index, block) in self.blocks.iter().enumerate() {
+            let n = block.matrix.order();
+            let x1 = &mut c[offset..offset + n];
+            for (w, coupling) in self.solved[index].iter().zip(&block.couplings) {
+                let scale: f64 = coupling.columns.iter().map(|&col| reduced[col]).sum();
+                if scale != 0.0 {
+                    for (xi, wi) in x1.iter_mut().zip(w) {
+                        *xi -= wi * scale;
+                    }
+                }
+            }
+            offset += n;
+        }
+        Ok(())
+    }
+
+    /// The whole matrix as a dense one (for tests and the dense baseline).
+    pub fn to_dense(&self) -> DMatrix<f64> {
+        let n = self.order();
+        let mesh_len = n - self.border();
+        let mut dense = DMatrix::zeros(n, n);
+        let mut offset = 0;
+        for block in &self.blocks {
+            let m = block.matrix.order();
+            for i in 0..m {
+                for j in 0..m {
+                    dense[(offset + i, offset + j)] = block.matrix.get(i, j);
+                }
+            }
+            for coupling in &block.couplings {
+                for &column in &coupling.columns {
+                    for (i, &v) in coupling.values.iter().enumerate() {
+                        dense[(offset + i, mesh_len + column)] += v;
+                    }
+                }
+            }
+            for border_row in &block.border_rows {
+                for &(k, v) in &border_row.entries {
+                    dense[(mesh_len + border_row.row, offset + k)] += v;
+                }
+            }
+            offset += m;
+        }
+        let border = self.border();
+        dense
+            .view_mut((mesh_len, mesh_len), (border, border))
+            .copy_from(&self.corner);
+        dense
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn next(seed: &mut u64) -> f64 {
+        *seed ^= *seed << 13;
+        *seed ^= *seed >> 7;
+        *seed ^= *seed << 17;
+        (*seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+
+    #[test]
+    fn schur_solve_matches_dense_solve() {
+        let mut seed = 7;
+        let (kl, ku, border) = (3, 2, 6);
+        let mut system = BorderedSystem::new(&[20, 17], kl, ku, border);
+        for block in &mut system.blocks {
+            let n = block.matrix.order();
+            for i in 0..n {
+                for j in i.saturating_sub(kl)..=(i + ku).min(n - 1) {
+                    let v = next(&mut seed) + if i == j { 4.0 } else { 0.0 };
+                    block.matrix.set(i, j, v);
+                }
+            }
+            block.couplings.push(Coupling {
+                columns: vec![0, 3],
+                values: (0..n).map(|_| next(&mut seed)).collect(),
+            });
+            block.couplings.push(Coupling {
+                columns: vec![5],
+                values: (0..n).map(|_| next(&mut seed)).collect(),
+            });
+            block.border_rows.push(BorderRow {
+                row: 1,
+                entries: vec![(0, next(&mut seed)), (n - 1, next(&mut seed))],
+            });
+            block.border_rows.push(BorderRow {
+                row: 4,
+                entries: (0..n).map(|k| (k, next(&mut seed))).collect(),
+            });
+        }
+        for i in 0..border {
+            for j in 0..border {
+                system.corner[(i, j)] = next(&mut seed) + if i == j { 3.0 } else { 0.0 };
+            }
+        }
+        let n = system.order();
+        let rhs: Vec<f64> = (0..n).map(|_| next(&mut seed)).collect();
+        let reference = system
+            .to_dense()
+            .lu()
+            .solve(&DVector::from_vec(rhs.clone()))
+            .unwrap();
+        system.factor().unwrap();
+        let mut x = rhs;
+        system.solve(&mut x).unwrap();
+        for i in 0..n {
+            assert!(
+                (x[i] - reference[i]).abs() < 1e-11,
+                "{i}: {} vs {}",
+                x[i],
+                reference[i]
+            );
+        }
+    }
+}
