@@ -16,5 +16,7 @@ pub mod fmi2;
 pub mod model;
 pub mod numerics;
 
-pub use bearing::{Bearing, MinFilm, Shaft, ShellForces, StepError, StepReport};
+pub use bearing::{
+    Bearing, MinFilm, Shaft, ShellForces, ShellView, StateError, StepError, StepReport,
+};
 pub use model::{ParameterError, Parameters};

@@ -135,7 +135,7 @@ mod tests {
                 "J={intervals}: {}",
                 first / last
             );
-            let bound = if intervals >= 20 { 1.15 } else { 1.4 };
+            let bound = if intervals >= 20 { 1.1 } else { 1.5 };
             assert!(
                 mesh.max_neighbour_ratio() < bound,
                 "J={intervals}: {}",

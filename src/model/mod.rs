@@ -1,12 +1,16 @@
 //! The physics in the paper's terms: parameters, geometry, mesh, the layout of the unknowns,
 //! and the equations of section 2 discretised as in section 3.
 
+pub mod beam;
 pub mod geometry;
 pub mod layout;
 pub mod mesh;
 pub mod parameters;
+pub mod reynolds;
+pub mod system;
 
 pub use geometry::Geometry;
 pub use layout::{Layout, NodeVar, ShaftVar, ShellVar};
 pub use mesh::Mesh;
 pub use parameters::{ParameterError, Parameters, SolverControls};
+pub use system::{ContactModes, Discretisation, OldLevel, StepInputs};

@@ -1,0 +1,543 @@
+//! The time-stepping bearing: [`Bearing`] owns the state and advances it.
+//!
+//! Each step solves the whole discretised system of [`crate::model::system`] by one Newton
+//! iteration (paper, section 3) with the Schur-complement solve of
+//! [`crate::numerics::bordered`]. Contacts follow the paper's active-set strategy: the modes
+//! of the last step are assumed, the step is solved, and a closed contact with a negative
+//! force opens while an open one with a negative gap closes; the step is solved again until
+//! every inequality holds. When Newton fails or no feasible set is found the step is halved
+//! and retried, up to `solver.max_step_cuts` times.
+
+mod snapshot;
+mod step;
+
+use crate::model::{
+    ContactModes, Discretisation, Geometry, Layout, Mesh, NodeVar, ParameterError, Parameters,
+    ShaftVar, ShellVar,
+};
+use std::fmt;
+
+pub use snapshot::StateError;
+
+/// Position and velocity of the shaft centre (dimensionless: position in units of c, time in
+/// units of 1/ν).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Shaft {
+    /// x_S, perpendicular to the load line.
+    pub x: f64,
+    /// y_S, along the load line.
+    pub y: f64,
+    /// u_S = dx_S/dt.
+    pub u: f64,
+    /// v_S = dy_S/dt.
+    pub v: f64,
+}
+
+/// The forces f₀..f₃ of one shell (per unit axial length, in units of p_a B).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ShellForces {
+    /// f₀, on the leading edge (eq. (11)).
+    pub f0: f64,
+    /// f₁, spring i's leading arm on shell i.
+    pub f1: f64,
+    /// f₂, spring i's trailing arm on shell i−1.
+    pub f2: f64,
+    /// f₃, shell i−1 on shell i at the overlap.
+    pub f3: f64,
+}
+
+/// The thinnest film and where it is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MinFilm {
+    /// h, in units of c.
+    pub value: f64,
+    /// Shell index, from 0.
+    pub shell: usize,
+    /// Arclength on that shell.
+    pub x: f64,
+    /// θ there (radians, not reduced to [0, 2π)).
+    pub angle: f64,
+}
+
+/// What one accepted step took.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepReport {
+    /// The step taken (dimensionless time).
+    pub dt: f64,
+    /// Newton iterations spent, over all active-set passes and step cuts.
+    pub newton_iterations: usize,
+    /// Active-set passes (1 when the contact modes of the last step held).
+    pub active_set_passes: usize,
+    /// How many times the step was halved.
+    pub step_cuts: usize,
+    /// Contact modes that differ from those at the start of the step.
+    pub contact_changes: usize,
+}
+
+/// Why a step could not be completed. The bearing keeps the state of its last accepted step.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepError {
+    /// The requested step is not a finite positive number.
+    InvalidStep {
+        /// The step asked for.
+        dt: f64,
+    },
+    /// Newton's method did not converge even on the smallest cut step.
+    NewtonFailed {
+        /// Time at the start of the failed step.
+        time: f64,
+        /// The smallest step tried.
+        dt: f64,
+        /// Iterations of the last attempt.
+        iterations: usize,
+        /// What went wrong in the last attempt.
+        reason: String,
+    },
+    /// The active-set loop found no contact modes satisfying every inequality.
+    NoFeasibleContacts {
+        /// Time at the start of the failed step.
+        time: f64,
+        /// The smallest step tried.
+        dt: f64,
+    },
+    /// The film thickness fell to zero or below: the journal touches a shell.
+    FilmCollapsed {
+        /// Time at the start of the failed step.
+        time: f64,
+        /// Shell index, from 0.
+        shell: usize,
+        /// Arclength on that shell.
+        x: f64,
+    },
+}
+
+impl fmt::Display for StepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StepError::InvalidStep { dt } => {
+                write!(f, "invalid time step {dt}: expected a finite number > 0")
+            }
+            StepError::NewtonFailed {
+                time,
+                dt,
+                iterations,
+                reason,
+            } => write!(
+                f,
+                "Newton's method failed at t = {time} even with the step cut to {dt} \
+                 ({iterations} iterations): {reason}"
+            ),
+            StepError::NoFeasibleContacts { time, dt } => write!(
+                f,
+                "no contact modes satisfy every gap and force inequality at t = {time}, \
+                 even with the step cut to {dt}"
+            ),
+            StepError::FilmCollapsed { time, shell, x } => write!(
+                f,
+                "the film collapsed at t = {time}: the journal touches shell {} at x = {x}",
+                shell + 1
+            ),
+        }
+    }
+}
+
+impl std::error::Error for StepError {}
+
+/// The conforming shell gas bearing, stepping in time.
+///
+/// ```
+/// use shell_bearing::{Bearing, Parameters};
+/// let mut bearing = Bearing::new(Parameters::paper(120.0)).unwrap();
+/// bearing.advance_to(0.02).unwrap(); // ten steps of Δt = 0.002
+/// assert_eq!(bearing.steps(), 10);
+/// assert!(bearing.shaft().v > 0.0); // the load pushes the shaft towards +y
+/// ```
+#[derive(Debug, Clone)]
+pub struct Bearing {
+    disc: Discretisation,
+    /// The solution vector at `time`, laid out by [`Layout`].
+    state: Vec<f64>,
+    modes: ContactModes,
+    time: f64,
+    steps: u64,
+    contact_changes: u64,
+    last: StepReport,
+    /// Scratch space of the solver; not part of the state.
+    work: step::Workspace,
+}
+
+/// A read-only view of one shell of a [`Bearing`].
+#[derive(Debug, Clone, Copy)]
+pub struct ShellView<'a> {
+    bearing: &'a Bearing,
+    index: usize,
+}
+
+impl Bearing {
+    /// A bearing in its initial state (MODEL.md §4): shaft at `initial_position` with
+    /// `initial_velocity`, p = 1, shells unloaded, every contact closed, every force zero.
+    /// This state satisfies every algebraic equation of the model.
+    pub fn new(params: Parameters) -> Result<Bearing, ParameterError> {
+        params.validate()?;
+        let disc = Discretisation::new(&params);
+        let state = disc.initial_state();
+        if let Some((shell, j)) = first_non_positive_film(&disc, &state) {
+            return Err(ParameterError {
+                name: "initial_position",
+                value: disc.mesh.nodes[j],
+                expected: format!(
+                    "a shaft position inside the clearance: the initial film on shell {} at \
+                     x = {} would not be positive",
+                    shell + 1,
+                    disc.mesh.nodes[j]
+                ),
+            });
+        }
+        let work = step::Workspace::new(&disc);
+        Ok(Bearing {
+            modes: ContactModes::all_closed(params.shells),
+            time: 0.0,
+            steps: 0,
+            contact_changes: 0,
+            last: StepReport::default(),
+            work,
+            state,
+            disc,
+        })
+    }
+
+    /// The parameters it was built from, with `load` and `bearing_number` as last set.
+    pub fn parameters(&self) -> &Parameters {
+        &self.disc.params
+    }
+
+    /// Angles of shells and springs.
+    pub fn geometry(&self) -> &Geometry {
+        &self.disc.geometry
+    }
+
+    /// The mesh, the same on every shell.
+    pub fn mesh(&self) -> &Mesh {
+        &self.disc.mesh
+    }
+
+    /// Where each unknown sits in [`Bearing::state`].
+    pub fn layout(&self) -> &Layout {
+        &self.disc.layout
+    }
+
+    /// The discretised system (for checks of residuals and Jacobians).
+    pub fn discretisation(&self) -> &Discretisation {
+        &self.disc
+    }
+
+    /// The whole solution vector at the current time.
+    pub fn state(&self) -> &[f64] {
+        &self.state
+    }
+
+    /// The contact modes of the last accepted step.
+    pub fn contact_modes(&self) -> &ContactModes {
+        &self.modes
+    }
+
+    /// Dimensionless time t.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Accepted internal steps since construction (a cut step counts each of its parts).
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// The load (l_x, l_y) applied in the following steps.
+    pub fn load(&self) -> [f64; 2] {
+        self.disc.params.load
+    }
+
+    /// Λ, the bearing number applied in the following steps.
+    pub fn bearing_number(&self) -> f64 {
+        self.disc.params.bearing_number
+    }
+
+    /// Sets (l_x, l_y) for the following steps.
+    pub fn set_load(&mut self, load: [f64; 2]) -> Result<(), ParameterError> {
+        for (name, value) in [("load.x", load[0]), ("load.y", load[1])] {
+            if !value.is_finite() {
+                return Err(ParameterError {
+                    name,
+                    value,
+                    expected: "a finite number".into(),
+                });
+            }
+        }
+        self.disc.params.load = load;
+        Ok(())
+    }
+
+    /// Sets Λ for the following steps (Λ = Λ_ref·ω/ω_ref when the speed changes).
+    pub fn set_bearing_number(&mut self, bearing_number: f64) -> Result<(), ParameterError> {
+        if !(bearing_number.is_finite() && bearing_number >= 0.0) {
+            return Err(ParameterError {
+                name: "bearing_number",
+                value: bearing_number,
+                expected: "a finite number >= 0 (the journal turns one way only)".into(),
+            });
+        }
+        self.disc.params.bearing_number = bearing_number;
+        Ok(())
+    }
+
+    /// One step of the parameter `time_step`.
+    pub fn step(&mut self) -> Result<StepReport, StepError> {
+        self.step_by(self.disc.params.time_step)
+    }
+
+    /// One step of `dt` (cut internally if Newton or the active set fails). On error the
+    /// bearing holds the last accepted (part of a) step.
+    pub fn step_by(&mut self, dt: f64) -> Result<StepReport, StepError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(StepError::InvalidStep { dt });
+        }
+        let mut report = StepReport {
+            dt,
+            ..StepReport::default()
+        };
+        let start = self.time;
+        match self.attempt(dt, 0, &mut report) {
+            Ok(()) => {
+                self.last = report;
+                Ok(report)
+            }
+            Err(failure) => Err(failure.into_error(start)),
+        }
+    }
+
+    /// Steps of `time_step` up to `time`, the last one shortened to land on it exactly.
+    /// Returns the report of the last step (a default report if `time` is not ahead).
+    pub fn advance_to(&mut self, time: f64) -> Result<StepReport, StepError> {
+        if !time.is_finite() {
+            return Err(StepError::InvalidStep {
+                dt: time - self.time,
+            });
+        }
+        let dt = self.disc.params.time_step;
+        let mut last = StepReport::default();
+        // A remainder below this is round-off of the caller's time arithmetic, not a step.
+        let negligible = 1e-9 * dt;
+        while time - self.time > negligible {
+            let remaining = time - self.time;
+            if remaining <= dt * (1.0 + 1e-9) {
+                last = self.step_by(remaining)?;
+                self.time = time;
+            } else {
+                last = self.step_by(dt)?;
+            }
+        }
+        if self.time < time {
+            self.time = time;
+        }
+        Ok(last)
+    }
+
+    /// Shaft position and velocity.
+    pub fn shaft(&self) -> Shaft {
+        let l = &self.disc.layout;
+        let s = |var| self.state[l.shaft(var)];
+        Shaft {
+            x: s(ShaftVar::X),
+            y: s(ShaftVar::Y),
+            u: s(ShaftVar::U),
+            v: s(ShaftVar::V),
+        }
+    }
+
+    /// Number of shells N.
+    pub fn shells(&self) -> usize {
+        self.disc.layout.shells
+    }
+
+    /// A view of shell `index` (from 0). Panics if `index >= shells()`.
+    pub fn shell(&self, index: usize) -> ShellView<'_> {
+        assert!(
+            index < self.shells(),
+            "shell index {index} out of range (N = {})",
+            self.shells()
+        );
+        ShellView {
+            bearing: self,
+            index,
+        }
+    }
+
+    /// Film force on the journal summed over the shells, Σᵢ ∫(p−1)(sin θ, cos θ)dx
+    /// (trapezium rule). At a steady state Γ times this balances the load: Γ·F + l = 0.
+    pub fn film_force(&self) -> [f64; 2] {
+        self.disc.total_force(&self.state)
+    }
+
+    /// The thinnest film over all shells (at mesh nodes).
+    pub fn min_film(&self) -> MinFilm {
+        (0..self.shells())
+            .map(|i| self.shell(i).min_film())
+            .min_by(|a, b| a.value.total_cmp(&b.value))
+            .expect("at least two shells")
+    }
+
+    /// Both shaft velocity components below `solver.steady_velocity`, after at least one step.
+    pub fn is_steady(&self) -> bool {
+        let shaft = self.shaft();
+        let limit = self.disc.params.solver.steady_velocity;
+        self.steps > 0 && shaft.u.abs() < limit && shaft.v.abs() < limit
+    }
+
+    /// Contact-mode changes over all accepted steps.
+    pub fn contact_changes(&self) -> u64 {
+        self.contact_changes
+    }
+
+    /// The report of the last accepted step.
+    pub fn last_step(&self) -> StepReport {
+        self.last
+    }
+}
+
+/// The first (shell, node) whose film is not positive.
+fn first_non_positive_film(disc: &Discretisation, x: &[f64]) -> Option<(usize, usize)> {
+    let l = &disc.layout;
+    (0..l.shells)
+        .flat_map(|shell| (0..l.nodes).map(move |j| (shell, j)))
+        .find(|&(shell, j)| x[l.mesh(shell, j, NodeVar::Film)] <= 0.0)
+}
+
+impl ShellView<'_> {
+    fn node_values(&self, var: NodeVar) -> Vec<f64> {
+        let l = &self.bearing.disc.layout;
+        (0..l.nodes)
+            .map(|j| self.bearing.state[l.mesh(self.index, j, var)])
+            .collect()
+    }
+
+    fn value(&self, var: ShellVar) -> f64 {
+        self.bearing.state[self.bearing.disc.layout.shell(self.index, var)]
+    }
+
+    fn interpolate(&self, var: NodeVar, x: f64) -> f64 {
+        let mesh = &self.bearing.disc.mesh;
+        let l = &self.bearing.disc.layout;
+        let x = x.clamp(0.0, mesh.nodes[mesh.intervals()]);
+        let j = mesh
+            .nodes
+            .partition_point(|&node| node <= x)
+            .saturating_sub(1)
+            .min(mesh.intervals() - 1);
+        let t = (x - mesh.nodes[j]) / mesh.interval(j);
+        let at = |k| self.bearing.state[l.mesh(self.index, k, var)];
+        at(j) * (1.0 - t) + at(j + 1) * t
+    }
+
+    /// Index from 0.
+    pub fn index(&self) -> usize {
+        self.index
+    }
+
+    /// Pressure p_j at the mesh nodes.
+    pub fn pressure(&self) -> Vec<f64> {
+        self.node_values(NodeVar::Pressure)
+    }
+
+    /// Film thickness h_j at the mesh nodes.
+    pub fn film(&self) -> Vec<f64> {
+        self.node_values(NodeVar::Film)
+    }
+
+    /// Deflection w_j at the mesh nodes.
+    pub fn deflection(&self) -> Vec<f64> {
+        self.node_values(NodeVar::Deflection)
+    }
+
+    /// Slope w'_j at the mesh nodes.
+    pub fn slope(&self) -> Vec<f64> {
+        self.node_values(NodeVar::Slope)
+    }
+
+    /// Pressure at arclength x (linear between nodes).
+    pub fn pressure_at(&self, x: f64) -> f64 {
+        self.interpolate(NodeVar::Pressure, x)
+    }
+
+    /// Film thickness at arclength x (linear between nodes).
+    pub fn film_at(&self, x: f64) -> f64 {
+        self.interpolate(NodeVar::Film, x)
+    }
+
+    /// θ at arclength x.
+    pub fn angle_at(&self, x: f64) -> f64 {
+        self.bearing.disc.geometry.angle(self.index, x)
+    }
+
+    /// f₀..f₃.
+    pub fn forces(&self) -> ShellForces {
+        ShellForces {
+            f0: self.value(ShellVar::F0),
+            f1: self.value(ShellVar::F1),
+            f2: self.value(ShellVar::F2),
+            f3: self.value(ShellVar::F3),
+        }
+    }
+
+    /// φ, the scaled rotation of spring i.
+    pub fn rotation(&self) -> f64 {
+        self.value(ShellVar::Rotation)
+    }
+
+    /// (ξ_t, η_t), the rigid-body position of the shell.
+    pub fn position(&self) -> [f64; 2] {
+        [self.value(ShellVar::Xi), self.value(ShellVar::Eta)]
+    }
+
+    /// g₁, the gap between spring i and shell i.
+    pub fn spring_gap(&self) -> f64 {
+        self.value(ShellVar::SpringGap)
+    }
+
+    /// g₃, the gap between shell i and shell i−1.
+    pub fn shell_gap(&self) -> f64 {
+        self.value(ShellVar::ShellGap)
+    }
+
+    /// Spring i touches shell i (g₁ = 0 mode).
+    pub fn spring_contact(&self) -> bool {
+        self.bearing.modes.spring[self.index]
+    }
+
+    /// Shell i touches shell i−1 (g₃ = 0 mode).
+    pub fn shell_contact(&self) -> bool {
+        self.bearing.modes.shell[self.index]
+    }
+
+    /// Film force of this shell on the journal, ∫(p−1)(sin θ, cos θ)dx.
+    pub fn film_force(&self) -> [f64; 2] {
+        self.bearing
+            .disc
+            .shell_force(&self.bearing.state, self.index)
+    }
+
+    /// The thinnest film on this shell (at mesh nodes).
+    pub fn min_film(&self) -> MinFilm {
+        let film = self.film();
+        let (j, &value) = film
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1.total_cmp(b.1))
+            .expect("a shell has nodes");
+        let x = self.bearing.disc.mesh.nodes[j];
+        MinFilm {
+            value,
+            shell: self.index,
+            x,
+            angle: self.angle_at(x),
+        }
+    }
+}

@@ -1,0 +1,156 @@
+//! The curved beam (paper, eq. (2)) by Hermite-cubic finite elements (section 3).
+//!
+//! The weak form is a(w, u) = l(u) for all u in H²_E = {u ∈ H²(0, R): u(x') = 0, u(R) = 0},
+//!
+//! a(w, u) = ∫ r (w''u'' − 2κ² w'u' + κ⁴ wu) dx − rκ²[u(0)w'(0) + w(0)u'(0)],
+//! l(u) = ∫ u(1 − p) dx + f₀ u(0),
+//!
+//! whose natural conditions are the moment-free ends (w'' + κ²w)(0) = (w'' + κ²w)(R) = 0 and
+//! the end shear r(w''' + κ²w')(0) = f₀. The spring force f₁δ(x − x') drops out because
+//! u(x') = 0: it is the reaction of the constraint w(x') = 0 and enters the shell's equilibrium
+//! (9)-(10) instead. Unknowns are w and w' at each node; the test functions of w at x' and
+//! at R are left out and their rows carry the essential conditions w(x') = 0, w(R) = 0.
+//!
+//! The load uses p linear between nodes, integrated exactly against the Hermite basis.
+
+/// The 4×4 element stiffness of a(·,·) on an element of length `h`, degrees of freedom
+/// (w_l, w'_l, w_r, w'_r).
+pub fn element_stiffness(rigidity: f64, curvature: f64, h: f64) -> [[f64; 4]; 4] {
+    let (h2, h3) = (h * h, h * h * h);
+    // ∫ N_a'' N_b'' dx.
+    let bending = [
+        [12.0, 6.0 * h, -12.0, 6.0 * h],
+        [6.0 * h, 4.0 * h2, -6.0 * h, 2.0 * h2],
+        [-12.0, -6.0 * h, 12.0, -6.0 * h],
+        [6.0 * h, 2.0 * h2, -6.0 * h, 4.0 * h2],
+    ];
+    // ∫ N_a' N_b' dx.
+    let geometric = [
+        [36.0, 3.0 * h, -36.0, 3.0 * h],
+        [3.0 * h, 4.0 * h2, -3.0 * h, -h2],
+        [-36.0, -3.0 * h, 36.0, -3.0 * h],
+        [3.0 * h, -h2, -3.0 * h, 4.0 * h2],
+    ];
+    // ∫ N_a N_b dx.
+    let mass = [
+        [156.0, 22.0 * h, 54.0, -13.0 * h],
+        [22.0 * h, 4.0 * h2, 13.0 * h, -3.0 * h2],
+        [54.0, 13.0 * h, 156.0, -22.0 * h],
+        [-13.0 * h, -3.0 * h2, -22.0 * h, 4.0 * h2],
+    ];
+    let k2 = curvature * curvature;
+    let mut k = [[0.0; 4]; 4];
+    for a in 0..4 {
+        for b in 0..4 {
+            k[a][b] = rigidity
+                * (bending[a][b] / h3 - 2.0 * k2 * geometric[a][b] / (30.0 * h)
+                    + k2 * k2 * h * mass[a][b] / 420.0);
+        }
+    }
+    k
+}
+
+/// ∫ N_a φ_b dx on an element of length `h`: the Hermite functions (rows, as in
+/// [`element_stiffness`]) against the linear hat functions of the left and right node
+/// (columns). The load vector is −(this)·(p − 1).
+pub fn element_load(h: f64) -> [[f64; 2]; 4] {
+    let h2 = h * h;
+    [
+        [7.0 * h / 20.0, 3.0 * h / 20.0],
+        [h2 / 20.0, h2 / 30.0],
+        [3.0 * h / 20.0, 7.0 * h / 20.0],
+        [-h2 / 30.0, -h2 / 20.0],
+    ]
+}
+
+/// Deflection at `x` of the Hermite interpolant of nodal values w and slopes w'.
+pub fn hermite_value(nodes: &[f64], w: &[f64], slope: &[f64], x: f64) -> f64 {
+    let last = nodes.len() - 1;
+    let x = x.clamp(nodes[0], nodes[last]);
+    let j = nodes
+        .partition_point(|&n| n <= x)
+        .saturating_sub(1)
+        .min(last - 1);
+    let h = nodes[j + 1] - nodes[j];
+    let t = (x - nodes[j]) / h;
+    let (t2, t3) = (t * t, t * t * t);
+    w[j] * (1.0 - 3.0 * t2 + 2.0 * t3)
+        + slope[j] * h * (t - 2.0 * t2 + t3)
+        + w[j + 1] * (3.0 * t2 - 2.0 * t3)
+        + slope[j + 1] * h * (t3 - t2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Gauss-Legendre quadrature on [0, h] of products of the Hermite functions, as an
+    /// independent check of the closed-form element matrices.
+    fn quadrature(h: f64, f: impl Fn(f64) -> f64) -> f64 {
+        let nodes = [
+            (-0.906_179_845_938_664, 0.236_926_885_056_189_1),
+            (-0.538_469_310_105_683, 0.478_628_670_499_366_5),
+            (0.0, 0.568_888_888_888_888_9),
+            (0.538_469_310_105_683, 0.478_628_670_499_366_5),
+            (0.906_179_845_938_664, 0.236_926_885_056_189_1),
+        ];
+        nodes
+            .iter()
+            .map(|&(s, wt)| 0.5 * h * wt * f(0.5 * h * (s + 1.0)))
+            .sum()
+    }
+
+    fn basis(h: f64, x: f64) -> [[f64; 3]; 4] {
+        // (value, first, second derivative) of the four Hermite functions.
+        let t = x / h;
+        [
+            [
+                1.0 - 3.0 * t * t + 2.0 * t * t * t,
+                (-6.0 * t + 6.0 * t * t) / h,
+                (-6.0 + 12.0 * t) / (h * h),
+            ],
+            [
+                h * (t - 2.0 * t * t + t * t * t),
+                1.0 - 4.0 * t + 3.0 * t * t,
+                (-4.0 + 6.0 * t) / h,
+            ],
+            [
+                3.0 * t * t - 2.0 * t * t * t,
+                (6.0 * t - 6.0 * t * t) / h,
+                (6.0 - 12.0 * t) / (h * h),
+            ],
+            [
+                h * (t * t * t - t * t),
+                3.0 * t * t - 2.0 * t,
+                (6.0 * t - 2.0) / h,
+            ],
+        ]
+    }
+
+    #[test]
+    fn element_matrices_match_quadrature() {
+        let (r, kappa, h) = (1.3, 0.5, 0.37);
+        let k = element_stiffness(r, kappa, h);
+        let load = element_load(h);
+        for a in 0..4 {
+            for b in 0..4 {
+                let q = quadrature(h, |x| {
+                    let (na, nb) = (basis(h, x)[a], basis(h, x)[b]);
+                    r * (na[2] * nb[2] - 2.0 * kappa * kappa * na[1] * nb[1]
+                        + kappa.powi(4) * na[0] * nb[0])
+                });
+                assert!(
+                    (q - k[a][b]).abs() < 1e-10 * q.abs().max(1.0),
+                    "K[{a}][{b}]"
+                );
+            }
+            for (c, hat) in [|x: f64, h: f64| 1.0 - x / h, |x: f64, h: f64| x / h]
+                .iter()
+                .enumerate()
+            {
+                let q = quadrature(h, |x| basis(h, x)[a][0] * hat(x, h));
+                assert!((q - load[a][c]).abs() < 1e-14, "load[{a}][{c}]");
+            }
+        }
+    }
+}
