@@ -89,10 +89,10 @@ impl NewtonSystem for StepProblem<'_> {
         let l = &self.disc.layout;
         for shell in 0..l.shells {
             for j in 0..l.nodes {
-                if !(x[l.mesh(shell, j, NodeVar::Film)] > 0.0) {
+                if not_positive(x[l.mesh(shell, j, NodeVar::Film)]) {
                     return Err(DirectionError::Film(shell, j));
                 }
-                if !(x[l.mesh(shell, j, NodeVar::Pressure)] > 0.0) {
+                if not_positive(x[l.mesh(shell, j, NodeVar::Pressure)]) {
                     return Err(DirectionError::Pressure(shell, j));
                 }
             }
@@ -106,6 +106,11 @@ impl NewtonSystem for StepProblem<'_> {
         self.system.factor().map_err(DirectionError::Linear)?;
         self.system.solve(dx).map_err(DirectionError::Linear)
     }
+}
+
+/// True for v ≤ 0 and for NaN.
+fn not_positive(v: f64) -> bool {
+    v.is_nan() || v <= 0.0
 }
 
 impl Bearing {

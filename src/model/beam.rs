@@ -13,6 +13,9 @@
 //!
 //! The load uses p linear between nodes, integrated exactly against the Hermite basis.
 
+use super::layout::NodeVar;
+use super::mesh::Mesh;
+
 /// The 4×4 element stiffness of a(·,·) on an element of length `h`, degrees of freedom
 /// (w_l, w'_l, w_r, w'_r).
 pub fn element_stiffness(rigidity: f64, curvature: f64, h: f64) -> [[f64; 4]; 4] {
@@ -61,6 +64,121 @@ pub fn element_load(h: f64) -> [[f64; 2]; 4] {
         [3.0 * h / 20.0, 7.0 * h / 20.0],
         [-h2 / 30.0, -h2 / 20.0],
     ]
+}
+
+/// The assembled beam equations of one shell: the rows of the free test functions and the
+/// essential conditions w(x') = 0, w(R) = 0, over the unknowns (w_j, w'_j) and the nodal
+/// pressures p_j. Rows and columns are named by (node, [`NodeVar`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BeamOperator {
+    stiffness: Vec<[[f64; 4]; 4]>,
+    load: Vec<[[f64; 2]; 4]>,
+    /// rκ², the weight of the boundary term of a(·,·) at x = 0.
+    boundary: f64,
+    contact_node: usize,
+    last: usize,
+}
+
+impl BeamOperator {
+    /// The operator on `mesh` with flexural rigidity r and curvature κ.
+    pub fn new(mesh: &Mesh, rigidity: f64, curvature: f64) -> Self {
+        let intervals = mesh.intervals();
+        BeamOperator {
+            stiffness: (0..intervals)
+                .map(|e| element_stiffness(rigidity, curvature, mesh.interval(e)))
+                .collect(),
+            load: (0..intervals)
+                .map(|e| element_load(mesh.interval(e)))
+                .collect(),
+            boundary: rigidity * curvature * curvature,
+            contact_node: mesh.contact_node,
+            last: intervals,
+        }
+    }
+
+    /// Whether row (j, var) carries an essential condition instead of a test function.
+    pub fn is_constraint(&self, j: usize, var: NodeVar) -> bool {
+        var == NodeVar::Deflection && (j == self.contact_node || j == self.last)
+    }
+
+    fn element_dofs(e: usize) -> [(usize, NodeVar); 4] {
+        [
+            (e, NodeVar::Deflection),
+            (e, NodeVar::Slope),
+            (e + 1, NodeVar::Deflection),
+            (e + 1, NodeVar::Slope),
+        ]
+    }
+
+    /// Calls `add(j, var, value)` with the parts of the residual rows: a(w, N) + ∫N(p−1)dx
+    /// − f₀N(0) for the free test functions N, and w_j for the constrained rows.
+    /// `w(j, var)` gives w_j (var = Deflection) and w'_j (var = Slope).
+    pub fn residual(
+        &self,
+        w: impl Fn(usize, NodeVar) -> f64,
+        p: impl Fn(usize) -> f64,
+        end_force: f64,
+        mut add: impl FnMut(usize, NodeVar, f64),
+    ) {
+        for (e, (k, c)) in self.stiffness.iter().zip(&self.load).enumerate() {
+            let dofs = Self::element_dofs(e);
+            let excess = [p(e) - 1.0, p(e + 1) - 1.0];
+            for (a, &(ja, va)) in dofs.iter().enumerate() {
+                if self.is_constraint(ja, va) {
+                    continue;
+                }
+                let mut sum = c[a][0] * excess[0] + c[a][1] * excess[1];
+                for (b, &(jb, vb)) in dofs.iter().enumerate() {
+                    sum += k[a][b] * w(jb, vb);
+                }
+                add(ja, va, sum);
+            }
+        }
+        add(
+            0,
+            NodeVar::Deflection,
+            -self.boundary * w(0, NodeVar::Slope) - end_force,
+        );
+        add(
+            0,
+            NodeVar::Slope,
+            -self.boundary * w(0, NodeVar::Deflection),
+        );
+        for j in [self.contact_node, self.last] {
+            add(j, NodeVar::Deflection, w(j, NodeVar::Deflection));
+        }
+    }
+
+    /// Calls `add(row, column, value)` for the parts of the (constant) Jacobian with
+    /// respect to (w, w', p); ∂/∂f₀ is −1 in row (0, Deflection) and is left to the caller.
+    pub fn jacobian(&self, mut add: impl FnMut((usize, NodeVar), (usize, NodeVar), f64)) {
+        for (e, (k, c)) in self.stiffness.iter().zip(&self.load).enumerate() {
+            let dofs = Self::element_dofs(e);
+            for (a, &row) in dofs.iter().enumerate() {
+                if self.is_constraint(row.0, row.1) {
+                    continue;
+                }
+                for (b, &col) in dofs.iter().enumerate() {
+                    add(row, col, k[a][b]);
+                }
+                add(row, (e, NodeVar::Pressure), c[a][0]);
+                add(row, (e + 1, NodeVar::Pressure), c[a][1]);
+            }
+        }
+        add(
+            (0, NodeVar::Deflection),
+            (0, NodeVar::Slope),
+            -self.boundary,
+        );
+        add(
+            (0, NodeVar::Slope),
+            (0, NodeVar::Deflection),
+            -self.boundary,
+        );
+        for j in [self.contact_node, self.last] {
+            add((j, NodeVar::Deflection), (j, NodeVar::Deflection), 1.0);
+        }
+    }
 }
 
 /// Deflection at `x` of the Hermite interpolant of nodal values w and slopes w'.
@@ -133,16 +251,13 @@ mod tests {
         let k = element_stiffness(r, kappa, h);
         let load = element_load(h);
         for a in 0..4 {
-            for b in 0..4 {
+            for (b, &kab) in k[a].iter().enumerate() {
                 let q = quadrature(h, |x| {
                     let (na, nb) = (basis(h, x)[a], basis(h, x)[b]);
                     r * (na[2] * nb[2] - 2.0 * kappa * kappa * na[1] * nb[1]
                         + kappa.powi(4) * na[0] * nb[0])
                 });
-                assert!(
-                    (q - k[a][b]).abs() < 1e-10 * q.abs().max(1.0),
-                    "K[{a}][{b}]"
-                );
+                assert!((q - kab).abs() < 1e-10 * q.abs().max(1.0), "K[{a}][{b}]");
             }
             for (c, hat) in [|x: f64, h: f64| 1.0 - x / h, |x: f64, h: f64| x / h]
                 .iter()

@@ -87,6 +87,131 @@ pub fn interior_mass(mesh: &Mesh, squeeze_number: f64, pressure: &[f64], film: &
         .sum()
 }
 
+/// A mesh unknown that the Reynolds rows depend on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FilmVar {
+    /// p_k.
+    Pressure,
+    /// h_k.
+    Film,
+}
+
+/// Scheme (15) on one shell over one step: the rows R_j, j = 0..J, that the step's p and h
+/// must zero. Edge rows are p_0 − 1 and p_J − 1; interior rows are
+/// σ[(ph)_j − (ph)_j^n] − c_j[θ D_j + (1−θ) D_j^n].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReynoldsStep<'a> {
+    /// The shell's mesh.
+    pub mesh: &'a Mesh,
+    /// Λ.
+    pub bearing_number: f64,
+    /// σ.
+    pub squeeze_number: f64,
+    /// θ of the θ-method.
+    pub implicitness: f64,
+    /// Δt.
+    pub dt: f64,
+}
+
+impl ReynoldsStep<'_> {
+    fn flux(&self, j: usize, p: &impl Fn(usize) -> f64, h: &impl Fn(usize) -> f64) -> IntervalFlux {
+        interval_flux(
+            self.bearing_number,
+            self.mesh.interval(j),
+            (p(j), h(j)),
+            (p(j + 1), h(j + 1)),
+        )
+    }
+
+    /// D_j = f_{j−½} − f_{j+½} at every node (zero at the edges), for the explicit level.
+    // j is the node number of the fluxes and of `out` alike.
+    #[allow(clippy::needless_range_loop)]
+    pub fn divergence(&self, p: impl Fn(usize) -> f64, h: impl Fn(usize) -> f64, out: &mut [f64]) {
+        let last = self.mesh.intervals();
+        out[0] = 0.0;
+        out[last] = 0.0;
+        let mut previous = 0.0;
+        for j in 0..last {
+            let flux = self.flux(j, &p, &h).value;
+            if j >= 1 {
+                out[j] = previous - flux;
+            }
+            previous = flux;
+        }
+    }
+
+    /// Calls `out(j, R_j)` for j = 0..=J. `old_mass(j)` is (ph)_j^n and `old_divergence[j]`
+    /// is D_j^n.
+    #[allow(clippy::needless_range_loop)]
+    pub fn residual(
+        &self,
+        p: impl Fn(usize) -> f64,
+        h: impl Fn(usize) -> f64,
+        old_mass: impl Fn(usize) -> f64,
+        old_divergence: &[f64],
+        mut out: impl FnMut(usize, f64),
+    ) {
+        let last = self.mesh.intervals();
+        let theta = self.implicitness;
+        out(0, p(0) - 1.0);
+        out(last, p(last) - 1.0);
+        let mut previous = 0.0;
+        for j in 0..last {
+            let flux = self.flux(j, &p, &h).value;
+            if j >= 1 {
+                let divergence = previous - flux;
+                out(
+                    j,
+                    self.squeeze_number * (p(j) * h(j) - old_mass(j))
+                        - node_factor(self.mesh, j, self.dt)
+                            * (theta * divergence + (1.0 - theta) * old_divergence[j]),
+                );
+            }
+            previous = flux;
+        }
+    }
+
+    /// Calls `add(j, k, var, ∂R_j/∂var_k)` for every nonzero of the Jacobian (an entry may
+    /// come in several parts, to be summed).
+    pub fn jacobian(
+        &self,
+        p: impl Fn(usize) -> f64,
+        h: impl Fn(usize) -> f64,
+        mut add: impl FnMut(usize, usize, FilmVar, f64),
+    ) {
+        let last = self.mesh.intervals();
+        let theta = self.implicitness;
+        add(0, 0, FilmVar::Pressure, 1.0);
+        add(last, last, FilmVar::Pressure, 1.0);
+        for j in 1..last {
+            add(j, j, FilmVar::Pressure, self.squeeze_number * h(j));
+            add(j, j, FilmVar::Film, self.squeeze_number * p(j));
+        }
+        const VARS: [(usize, FilmVar); 4] = [
+            (0, FilmVar::Pressure),
+            (0, FilmVar::Film),
+            (1, FilmVar::Pressure),
+            (1, FilmVar::Film),
+        ];
+        for interval in 0..last {
+            let gradient = self.flux(interval, &p, &h).gradient;
+            // f_{j+½} enters D_j with − and D_{j+1} with +; R_j carries −c_jθD_j.
+            if interval >= 1 {
+                let factor = node_factor(self.mesh, interval, self.dt) * theta;
+                for ((offset, var), g) in VARS.iter().zip(gradient) {
+                    add(interval, interval + offset, *var, factor * g);
+                }
+            }
+            if interval + 1 < last {
+                let factor = node_factor(self.mesh, interval + 1, self.dt) * theta;
+                for ((offset, var), g) in VARS.iter().zip(gradient) {
+                    add(interval + 1, interval + offset, *var, -factor * g);
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

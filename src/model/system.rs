@@ -10,12 +10,12 @@
 //! closure (g₃ = 0 touching, f₃ = 0 separated). The shaft's rows are its velocity and
 //! position updates (16)-(17) for x and y, with the θ-weight and the trapezium rule.
 
-use super::beam::{element_load, element_stiffness};
+use super::beam::BeamOperator;
 use super::geometry::Geometry;
 use super::layout::{Layout, NodeVar, ShaftVar, ShellVar};
 use super::mesh::Mesh;
 use super::parameters::Parameters;
-use super::reynolds::{interval_flux, node_factor};
+use super::reynolds::{FilmVar, ReynoldsStep};
 use crate::numerics::{BorderRow, BorderedSystem, Coupling};
 
 /// Which contacts are closed (touching) during a step: the active set.
@@ -83,9 +83,8 @@ pub struct Discretisation {
     /// ω_j sin(θ_j − θⁱ − α + δ) of eq. (9) and ω_j cos(θ_j − θⁱ − α) of eq. (10).
     moment_weight: Vec<f64>,
     radial_weight: Vec<f64>,
-    /// Beam element matrices, element by element (the same on every shell).
-    stiffness: Vec<[[f64; 4]; 4]>,
-    load: Vec<[[f64; 2]; 4]>,
+    /// The beam equations (the same on every shell).
+    beam: BeamOperator,
 }
 
 /// Sub- and super-diagonals of a shell block with the node-by-node numbering.
@@ -118,14 +117,7 @@ impl Discretisation {
                 radial_weight.push(mesh.weights[j] * (theta - arm).cos());
             }
         }
-        let stiffness = (0..mesh.intervals())
-            .map(|e| {
-                element_stiffness(params.flexural_rigidity, params.curvature, mesh.interval(e))
-            })
-            .collect();
-        let load = (0..mesh.intervals())
-            .map(|e| element_load(mesh.interval(e)))
-            .collect();
+        let beam = BeamOperator::new(&mesh, params.flexural_rigidity, params.curvature);
         Discretisation {
             params: params.clone(),
             geometry,
@@ -135,8 +127,7 @@ impl Discretisation {
             cos,
             moment_weight,
             radial_weight,
-            stiffness,
-            load,
+            beam,
         }
     }
 
@@ -199,51 +190,38 @@ impl Discretisation {
         })
     }
 
+    /// Scheme (15) of one step of `inputs`.
+    fn reynolds(&self, inputs: &StepInputs) -> ReynoldsStep<'_> {
+        ReynoldsStep {
+            mesh: &self.mesh,
+            bearing_number: inputs.bearing_number,
+            squeeze_number: self.params.squeeze_number,
+            implicitness: self.params.implicitness,
+            dt: inputs.dt,
+        }
+    }
+
     /// What time level n contributes to a step from `state` at bearing number Λ.
     pub fn old_level(&self, state: &[f64], bearing_number: f64) -> OldLevel {
         let l = &self.layout;
+        let scheme = self.reynolds(&StepInputs {
+            dt: 0.0,
+            bearing_number,
+            load: [0.0; 2],
+        });
         let mut divergence = vec![0.0; l.shells * l.nodes];
-        for shell in 0..l.shells {
-            let mut previous = 0.0;
-            for interval in 0..self.mesh.intervals() {
-                let flux = self.flux(state, shell, interval, bearing_number).value;
-                if interval >= 1 {
-                    divergence[shell * l.nodes + interval] = previous - flux;
-                }
-                previous = flux;
-            }
+        for (shell, out) in divergence.chunks_mut(l.nodes).enumerate() {
+            scheme.divergence(
+                |j| state[l.mesh(shell, j, NodeVar::Pressure)],
+                |j| state[l.mesh(shell, j, NodeVar::Film)],
+                out,
+            );
         }
         OldLevel {
             state: state.to_vec(),
             divergence,
             force: self.total_force(state),
         }
-    }
-
-    #[inline]
-    fn flux(
-        &self,
-        x: &[f64],
-        shell: usize,
-        interval: usize,
-        bearing_number: f64,
-    ) -> super::reynolds::IntervalFlux {
-        let l = &self.layout;
-        let at = |j, var| x[l.mesh(shell, j, var)];
-        interval_flux(
-            bearing_number,
-            self.mesh.interval(interval),
-            (at(interval, NodeVar::Pressure), at(interval, NodeVar::Film)),
-            (
-                at(interval + 1, NodeVar::Pressure),
-                at(interval + 1, NodeVar::Film),
-            ),
-        )
-    }
-
-    /// Whether the beam row for `var` at node `j` is replaced by an essential condition.
-    fn is_constraint(&self, j: usize, var: NodeVar) -> bool {
-        var == NodeVar::Deflection && (j == self.mesh.contact_node || j == self.mesh.intervals())
     }
 
     /// The residual F(x) of the step from `old` with `inputs` and contact `modes`.
@@ -259,65 +237,31 @@ impl Discretisation {
         let p = &self.params;
         let theta = p.implicitness;
         let nodes = l.nodes;
-        let last = nodes - 1;
         out.fill(0.0);
         for shell in 0..l.shells {
             let at = |j, var| x[l.mesh(shell, j, var)];
             let row = |j, var| l.mesh(shell, j, var);
             // Reynolds (15) and the pressure boundary conditions.
-            out[row(0, NodeVar::Pressure)] = at(0, NodeVar::Pressure) - 1.0;
-            out[row(last, NodeVar::Pressure)] = at(last, NodeVar::Pressure) - 1.0;
-            let mut previous = 0.0;
-            for interval in 0..self.mesh.intervals() {
-                let flux = self.flux(x, shell, interval, inputs.bearing_number).value;
-                let j = interval;
-                if j >= 1 {
-                    let old_mass =
-                        old.state[row(j, NodeVar::Pressure)] * old.state[row(j, NodeVar::Film)];
-                    let divergence = previous - flux;
-                    out[row(j, NodeVar::Pressure)] = p.squeeze_number
-                        * (at(j, NodeVar::Pressure) * at(j, NodeVar::Film) - old_mass)
-                        - node_factor(&self.mesh, j, inputs.dt)
-                            * (theta * divergence
-                                + (1.0 - theta) * old.divergence[shell * nodes + j]);
-                }
-                previous = flux;
-            }
+            let old_state = &old.state;
+            self.reynolds(inputs).residual(
+                |j| at(j, NodeVar::Pressure),
+                |j| at(j, NodeVar::Film),
+                |j| old_state[row(j, NodeVar::Pressure)] * old_state[row(j, NodeVar::Film)],
+                &old.divergence[shell * nodes..(shell + 1) * nodes],
+                |j, value| out[row(j, NodeVar::Pressure)] = value,
+            );
             // Film thickness (8).
             for j in 0..nodes {
                 out[row(j, NodeVar::Film)] = at(j, NodeVar::Film) + at(j, NodeVar::Deflection)
                     - self.rigid_film(x, shell, j);
             }
             // Beam: a(w, u) + ∫u(p − 1)dx − f₀u(0) over the free test functions.
-            for (e, (k, c)) in self.stiffness.iter().zip(&self.load).enumerate() {
-                let dofs = [
-                    (e, NodeVar::Deflection),
-                    (e, NodeVar::Slope),
-                    (e + 1, NodeVar::Deflection),
-                    (e + 1, NodeVar::Slope),
-                ];
-                let excess = [
-                    at(e, NodeVar::Pressure) - 1.0,
-                    at(e + 1, NodeVar::Pressure) - 1.0,
-                ];
-                for (a, &(ja, va)) in dofs.iter().enumerate() {
-                    if self.is_constraint(ja, va) {
-                        continue;
-                    }
-                    let mut sum = c[a][0] * excess[0] + c[a][1] * excess[1];
-                    for (b, &(jb, vb)) in dofs.iter().enumerate() {
-                        sum += k[a][b] * at(jb, vb);
-                    }
-                    out[row(ja, va)] += sum;
-                }
-            }
-            let rk2 = p.flexural_rigidity * p.curvature * p.curvature;
-            out[row(0, NodeVar::Deflection)] -=
-                rk2 * at(0, NodeVar::Slope) + x[l.shell(shell, ShellVar::F0)];
-            out[row(0, NodeVar::Slope)] -= rk2 * at(0, NodeVar::Deflection);
-            for j in [self.mesh.contact_node, last] {
-                out[row(j, NodeVar::Deflection)] = at(j, NodeVar::Deflection);
-            }
+            self.beam.residual(
+                at,
+                |j| at(j, NodeVar::Pressure),
+                x[l.shell(shell, ShellVar::F0)],
+                |j, var, value| out[row(j, var)] += value,
+            );
             self.shell_border_residual(x, shell, modes, out);
         }
         // The shaft, (16)-(17) for x and y.
@@ -483,91 +427,31 @@ impl Discretisation {
         let l = &self.layout;
         let p = &self.params;
         let theta = p.implicitness;
-        let last = l.nodes - 1;
         for (shell, block) in system.blocks.iter_mut().enumerate() {
             let a = &mut block.matrix;
             a.clear();
             let at = |j, var| x[l.mesh(shell, j, var)];
             let idx = |j, var| l.local(j, var);
             // Reynolds (15).
-            a.set(idx(0, NodeVar::Pressure), idx(0, NodeVar::Pressure), 1.0);
-            a.set(
-                idx(last, NodeVar::Pressure),
-                idx(last, NodeVar::Pressure),
-                1.0,
+            self.reynolds(inputs).jacobian(
+                |j| at(j, NodeVar::Pressure),
+                |j| at(j, NodeVar::Film),
+                |j, k, var, value| {
+                    let column = match var {
+                        FilmVar::Pressure => NodeVar::Pressure,
+                        FilmVar::Film => NodeVar::Film,
+                    };
+                    a.add(idx(j, NodeVar::Pressure), idx(k, column), value);
+                },
             );
-            for j in 1..last {
-                let r = idx(j, NodeVar::Pressure);
-                a.add(
-                    r,
-                    idx(j, NodeVar::Pressure),
-                    p.squeeze_number * at(j, NodeVar::Film),
-                );
-                a.add(
-                    r,
-                    idx(j, NodeVar::Film),
-                    p.squeeze_number * at(j, NodeVar::Pressure),
-                );
-            }
-            for interval in 0..self.mesh.intervals() {
-                let grad = self
-                    .flux(x, shell, interval, inputs.bearing_number)
-                    .gradient;
-                let cols = [
-                    idx(interval, NodeVar::Pressure),
-                    idx(interval, NodeVar::Film),
-                    idx(interval + 1, NodeVar::Pressure),
-                    idx(interval + 1, NodeVar::Film),
-                ];
-                // f_{j+½} enters D_j with −, D_{j+1} with +; R_j has −c_jθD_j.
-                if interval >= 1 {
-                    let factor = node_factor(&self.mesh, interval, inputs.dt) * theta;
-                    for (c, g) in cols.iter().zip(grad) {
-                        a.add(idx(interval, NodeVar::Pressure), *c, factor * g);
-                    }
-                }
-                if interval + 1 < last {
-                    let factor = node_factor(&self.mesh, interval + 1, inputs.dt) * theta;
-                    for (c, g) in cols.iter().zip(grad) {
-                        a.add(idx(interval + 1, NodeVar::Pressure), *c, -factor * g);
-                    }
-                }
-            }
             // Film thickness (8).
             for j in 0..l.nodes {
                 a.set(idx(j, NodeVar::Film), idx(j, NodeVar::Film), 1.0);
                 a.set(idx(j, NodeVar::Film), idx(j, NodeVar::Deflection), 1.0);
             }
             // Beam.
-            for (e, (k, c)) in self.stiffness.iter().zip(&self.load).enumerate() {
-                let dofs = [
-                    (e, NodeVar::Deflection),
-                    (e, NodeVar::Slope),
-                    (e + 1, NodeVar::Deflection),
-                    (e + 1, NodeVar::Slope),
-                ];
-                for (ai, &(ja, va)) in dofs.iter().enumerate() {
-                    if self.is_constraint(ja, va) {
-                        continue;
-                    }
-                    let r = idx(ja, va);
-                    for (b, &(jb, vb)) in dofs.iter().enumerate() {
-                        a.add(r, idx(jb, vb), k[ai][b]);
-                    }
-                    a.add(r, idx(e, NodeVar::Pressure), c[ai][0]);
-                    a.add(r, idx(e + 1, NodeVar::Pressure), c[ai][1]);
-                }
-            }
-            let rk2 = p.flexural_rigidity * p.curvature * p.curvature;
-            a.add(idx(0, NodeVar::Deflection), idx(0, NodeVar::Slope), -rk2);
-            a.add(idx(0, NodeVar::Slope), idx(0, NodeVar::Deflection), -rk2);
-            for j in [self.mesh.contact_node, last] {
-                a.set(
-                    idx(j, NodeVar::Deflection),
-                    idx(j, NodeVar::Deflection),
-                    1.0,
-                );
-            }
+            self.beam
+                .jacobian(|(j, rv), (k, cv), value| a.add(idx(j, rv), idx(k, cv), value));
             // The shaft rows of P: −θΔtΓ ω_j (sin θ_j, cos θ_j).
             let scale = -theta * inputs.dt * p.journal_coefficient;
             for (r, component) in [(4, 0), (5, 1)] {

@@ -7,6 +7,7 @@
 //!
 //! Solved by the Schur complement, as the paper lists it:
 //! 1. solve A z = c, 2. solve A W = B, 3. solve (Q − P W) x₂ = d − P z, 4. x₁ = z − W x₂.
+//!
 //! Each A_i is factored once by banded LU and serves all its right-hand sides; the small dense
 //! system of step 3 is solved by nalgebra's LU with partial pivoting.
 //!
