@@ -21,9 +21,9 @@ use crate::numerics::{BorderRow, BorderedSystem, Coupling};
 /// Which contacts are closed (touching) during a step: the active set.
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub struct ContactModes {
-    /// spring[i]: spring i touches shell i (g₁ = 0); otherwise f₁ = 0.
+    /// `spring[i]`: spring i touches shell i (g₁ = 0); otherwise f₁ = 0.
     pub spring: Vec<bool>,
-    /// shell[i]: shell i touches shell i−1 (g₃ = 0); otherwise f₃ = 0.
+    /// `shell[i]`: shell i touches shell i−1 (g₃ = 0); otherwise f₃ = 0.
     pub shell: Vec<bool>,
 }
 
