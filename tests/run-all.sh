@@ -13,8 +13,8 @@ cargo clippy --release --all-targets -- -D warnings
 echo "== rustdoc (warnings are errors)"
 RUSTDOCFLAGS="-D warnings" cargo doc --release --no-deps --quiet
 
-echo "== cargo test --release"
-cargo test --release
+echo "== cargo test --release (long runs included)"
+cargo test --release -- --include-ignored
 
 if [ -f tests/fmu.sh ]; then
     echo "== FMU tests"

@@ -1,0 +1,351 @@
+//! The paper's runs (section 4): the 4-shell bearing with Λ = 19, σ = 1, Γ = 40, c_M = 4,
+//! κ = 0.5, r = 1, R = 3, s = 4, c₃ = 4.2, θ¹ = 0.79, α/β = 0.43, γ/(γ+δ) = 0.44,
+//! Δt = 0.002, J = 40, the shaft starting at the origin at rest.
+//!
+//! ```text
+//! cargo run --release --example paper -- --load 120 [--steps 20000] [--out DIR] [--json]
+//! ```
+//!
+//! Prints a summary (or, with `--json`, one JSON object) and writes to DIR a CSV time series
+//! and SVG plots after the paper's figures: the shaft trajectory (Figs. 6, 10, 12), the gap
+//! at the trailing edge of shell 1 (Figs. 7, 11), the steady pressure and film profiles
+//! (Fig. 8) and f₃ of shell 1 (Fig. 9). Everything is dimensionless; shells are numbered
+//! from 1 as in the paper.
+
+mod plot;
+
+use clap::Parser;
+use indicatif::{ProgressBar, ProgressStyle};
+use plot::{Series, line_chart};
+use shell_bearing::{Bearing, Parameters};
+use std::fs::{self, File};
+use std::io::{BufWriter, Write};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+#[derive(Parser, Debug)]
+#[command(about = "Run the paper's 4-shell bearing case and plot it")]
+struct Args {
+    /// Dimensionless load l along θ = 0 (the paper: 120, 65, 60).
+    #[arg(long)]
+    load: f64,
+    /// Number of time steps of Δt = 0.002.
+    #[arg(long, default_value_t = 20000)]
+    steps: usize,
+    /// Folder for the CSV and the plots [default: out/paper-l<LOAD>].
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Print one JSON object instead of the summary.
+    #[arg(long)]
+    json: bool,
+    /// Stop as soon as the shaft is steady, as the paper did.
+    #[arg(long)]
+    stop_at_steady: bool,
+}
+
+/// What is kept of every step for the plots and the summary.
+struct Sample {
+    t: f64,
+    x: f64,
+    y: f64,
+    gap: f64,
+    f3: f64,
+}
+
+/// Largest distance from the mean position over `samples`.
+fn amplitude(samples: &[Sample]) -> Option<f64> {
+    if samples.is_empty() {
+        return None;
+    }
+    let n = samples.len() as f64;
+    let (mx, my) = samples
+        .iter()
+        .fold((0.0, 0.0), |(a, b), s| (a + s.x / n, b + s.y / n));
+    Some(
+        samples
+            .iter()
+            .map(|s| ((s.x - mx).powi(2) + (s.y - my).powi(2)).sqrt())
+            .fold(0.0, f64::max),
+    )
+}
+
+fn csv_header(shells: usize) -> String {
+    let mut header =
+        String::from("step,t,x,y,u,v,force_x,force_y,min_film,min_film_shell,min_film_angle");
+    for i in 1..=shells {
+        for name in [
+            "f0",
+            "f1",
+            "f2",
+            "f3",
+            "spring_gap",
+            "shell_gap",
+            "spring_contact",
+            "shell_contact",
+        ] {
+            header.push_str(&format!(",shell{i}_{name}"));
+        }
+    }
+    header
+}
+
+fn csv_row(step: usize, b: &Bearing) -> String {
+    let s = b.shaft();
+    let f = b.film_force();
+    let m = b.min_film();
+    let mut row = format!(
+        "{step},{},{},{},{},{},{},{},{},{},{}",
+        b.time(),
+        s.x,
+        s.y,
+        s.u,
+        s.v,
+        f[0],
+        f[1],
+        m.value,
+        m.shell + 1,
+        m.angle
+    );
+    for i in 0..b.shells() {
+        let v = b.shell(i);
+        let fs = v.forces();
+        row.push_str(&format!(
+            ",{},{},{},{},{},{},{},{}",
+            fs.f0,
+            fs.f1,
+            fs.f2,
+            fs.f3,
+            v.spring_gap(),
+            v.shell_gap(),
+            u8::from(v.spring_contact()),
+            u8::from(v.shell_contact())
+        ));
+    }
+    row
+}
+
+fn main() -> ExitCode {
+    let args = Args::parse();
+    match run(&args) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(args: &Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
+    let params = Parameters::paper(args.load);
+    let mut bearing = Bearing::new(params.clone())?;
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("out/paper-l{}", args.load)));
+    fs::create_dir_all(&out)?;
+    let mut csv = BufWriter::new(File::create(out.join("timeseries.csv"))?);
+    writeln!(csv, "{}", csv_header(bearing.shells()))?;
+    writeln!(csv, "{}", csv_row(0, &bearing))?;
+
+    let progress = ProgressBar::new(args.steps as u64);
+    progress.set_style(ProgressStyle::with_template(
+        "{bar:40} {pos}/{len} steps, {per_sec}, eta {eta}",
+    )?);
+    let started = Instant::now();
+    let mut samples = Vec::with_capacity(args.steps);
+    let mut steady_since: Option<usize> = None;
+    let mut failure = None;
+    for step in 1..=args.steps {
+        if let Err(e) = bearing.step() {
+            failure = Some(format!("step {step}: {e}"));
+            break;
+        }
+        let s = bearing.shaft();
+        let shell1 = bearing.shell(0);
+        samples.push(Sample {
+            t: bearing.time(),
+            x: s.x,
+            y: s.y,
+            gap: shell1.shell_gap(),
+            f3: shell1.forces().f3,
+        });
+        writeln!(csv, "{}", csv_row(step, &bearing))?;
+        if bearing.is_steady() {
+            steady_since.get_or_insert(step);
+        } else {
+            steady_since = None;
+        }
+        if step % 100 == 0 {
+            progress.set_position(step as u64);
+        }
+        if args.stop_at_steady && steady_since.is_some() {
+            break;
+        }
+    }
+    progress.finish_and_clear();
+    let wall_seconds = started.elapsed().as_secs_f64();
+    csv.flush()?;
+
+    let steps = samples.len();
+    let early = amplitude(
+        samples
+            .get(5000.min(steps)..10000.min(steps))
+            .unwrap_or(&[]),
+    );
+    let late = amplitude(&samples[steps.saturating_sub(5000)..]);
+    let load = params.load;
+    let load_norm = (load[0] * load[0] + load[1] * load[1]).sqrt();
+    let gamma = params.journal_coefficient;
+    // Share of the load a shell carries: its film force on the journal against the load.
+    let shares: Vec<f64> = (0..bearing.shells())
+        .map(|i| {
+            let f = bearing.shell(i).film_force();
+            -gamma * (f[0] * load[0] + f[1] * load[1]) / (load_norm * load_norm)
+        })
+        .collect();
+    let shaft = bearing.shaft();
+    let min_film = bearing.min_film();
+
+    write_plots(&out, &bearing, &samples, args.load)?;
+
+    if args.json {
+        let summary = serde_json::json!({
+            "load": args.load,
+            "steady": steady_since.is_some(),
+            "steady_step": steady_since,
+            "x": shaft.x,
+            "y": shaft.y,
+            "u": shaft.u,
+            "v": shaft.v,
+            "min_film": min_film.value,
+            "min_film_shell": min_film.shell + 1,
+            "min_film_angle": min_film.angle,
+            "shell_load_fraction": shares,
+            "contact_changes": bearing.contact_changes(),
+            "steps": steps,
+            "early_amplitude": early,
+            "late_amplitude": late,
+            "wall_seconds": wall_seconds,
+            "failure": failure,
+        });
+        println!("{summary}");
+    } else {
+        println!(
+            "Paper's 4-shell case, l = {}: {steps} steps in {wall_seconds:.2} s",
+            args.load
+        );
+        match steady_since {
+            Some(k) => println!("  steady state: yes, from step {k} (|u|, |v| < 1e-4)"),
+            None => println!(
+                "  steady state: no (|u| = {:.2e}, |v| = {:.2e} at the end)",
+                shaft.u.abs(),
+                shaft.v.abs()
+            ),
+        }
+        println!("  shaft centre: x_S = {:.5}, y_S = {:.5}", shaft.x, shaft.y);
+        println!(
+            "  minimum film: {:.4} on shell {} at θ = {:.4} rad ({:.2} µm at c = 10 µm; {} the 5 µm limit)",
+            min_film.value,
+            min_film.shell + 1,
+            min_film.angle,
+            10.0 * min_film.value,
+            if min_film.value < 0.5 {
+                "BELOW"
+            } else {
+                "above"
+            }
+        );
+        let listed: Vec<String> = shares
+            .iter()
+            .enumerate()
+            .map(|(i, s)| format!("shell {}: {:.1} %", i + 1, 100.0 * s))
+            .collect();
+        println!("  load carried: {}", listed.join(", "));
+        println!("  contact changes: {}", bearing.contact_changes());
+        let show = |a: Option<f64>| a.map_or("n/a".to_string(), |v| format!("{v:.4}"));
+        println!(
+            "  orbit amplitude: steps 5000-10000 {}, last 5000 steps {}",
+            show(early),
+            show(late)
+        );
+        println!("  wrote {}", out.display());
+    }
+    if let Some(why) = failure {
+        eprintln!("run stopped early: {why}");
+        return Ok(ExitCode::FAILURE);
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn write_plots(
+    out: &std::path::Path,
+    bearing: &Bearing,
+    samples: &[Sample],
+    load: f64,
+) -> Result<(), Box<dyn std::error::Error>> {
+    line_chart(
+        &out.join("trajectory.svg"),
+        &format!("Trajectory of the shaft centre, l = {load} (cf. Figs. 6, 10, 12)"),
+        "x_S",
+        "y_S",
+        &[Series {
+            label: "shaft centre",
+            points: std::iter::once((0.0, 0.0))
+                .chain(samples.iter().map(|s| (s.x, s.y)))
+                .collect(),
+        }],
+        true,
+    )?;
+    line_chart(
+        &out.join("shell1-gap.svg"),
+        &format!("Gap g₃ at the trailing edge of shell 1, l = {load} (cf. Figs. 7, 11)"),
+        "t",
+        "g₃ of shell 1",
+        &[Series {
+            label: "g₃",
+            points: samples.iter().map(|s| (s.t, s.gap)).collect(),
+        }],
+        false,
+    )?;
+    line_chart(
+        &out.join("shell1-f3.svg"),
+        &format!("Force f₃ of shell 1, l = {load} (cf. Fig. 9)"),
+        "t",
+        "f₃ of shell 1",
+        &[Series {
+            label: "f₃",
+            points: samples.iter().map(|s| (s.t, s.f3)).collect(),
+        }],
+        false,
+    )?;
+    let labels = [
+        "shell 1", "shell 2", "shell 3", "shell 4", "shell 5", "shell 6", "shell 7", "shell 8",
+    ];
+    let nodes = &bearing.mesh().nodes;
+    let profile = |values: &dyn Fn(usize) -> Vec<f64>| -> Vec<Series> {
+        (0..bearing.shells())
+            .map(|i| Series {
+                label: labels.get(i).copied().unwrap_or("shell"),
+                points: nodes.iter().copied().zip(values(i)).collect(),
+            })
+            .collect()
+    };
+    line_chart(
+        &out.join("pressure.svg"),
+        &format!("Pressure on each shell at the end, l = {load} (cf. Fig. 8)"),
+        "x (leading edge 0, trailing edge 3)",
+        "p",
+        &profile(&|i| bearing.shell(i).pressure()),
+        false,
+    )?;
+    line_chart(
+        &out.join("film.svg"),
+        &format!("Film thickness on each shell at the end, l = {load} (cf. Fig. 8)"),
+        "x (leading edge 0, trailing edge 3)",
+        "h",
+        &profile(&|i| bearing.shell(i).film()),
+        false,
+    )?;
+    Ok(())
+}
