@@ -155,6 +155,8 @@ fn run(args: &Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
     let started = Instant::now();
     let mut samples = Vec::with_capacity(args.steps);
     let mut steady_since: Option<usize> = None;
+    // The thinnest film met at any step: (value, step, shell).
+    let mut thinnest = (f64::INFINITY, 0, 0);
     let mut failure = None;
     for step in 1..=args.steps {
         if let Err(e) = bearing.step() {
@@ -171,6 +173,10 @@ fn run(args: &Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
             f3: shell1.forces().f3,
         });
         writeln!(csv, "{}", csv_row(step, &bearing))?;
+        let film = bearing.min_film();
+        if film.value < thinnest.0 {
+            thinnest = (film.value, step, film.shell);
+        }
         if bearing.is_steady() {
             steady_since.get_or_insert(step);
         } else {
@@ -221,6 +227,9 @@ fn run(args: &Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
             "min_film": min_film.value,
             "min_film_shell": min_film.shell + 1,
             "min_film_angle": min_film.angle,
+            "min_film_run": thinnest.0,
+            "min_film_run_step": thinnest.1,
+            "min_film_run_shell": thinnest.2 + 1,
             "shell_load_fraction": shares,
             "contact_changes": bearing.contact_changes(),
             "steps": steps,
@@ -255,6 +264,13 @@ fn run(args: &Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
             } else {
                 "above"
             }
+        );
+        println!(
+            "  thinnest film of the run: {:.4} at step {} on shell {} ({:.2} µm)",
+            thinnest.0,
+            thinnest.1,
+            thinnest.2 + 1,
+            10.0 * thinnest.0
         );
         let listed: Vec<String> = shares
             .iter()
