@@ -5,15 +5,23 @@
 
 use shell_bearing::{Bearing, Parameters};
 
-/// Steps until both shaft velocities are below `velocity` (or `max_steps`), checking the
-/// contact inequalities at every accepted step. Returns the steps taken.
+/// Steps until both shaft velocities have stayed below `velocity` for 600 consecutive steps
+/// (longer than the period of the ringing, about 500 steps, so that an orbit passing through
+/// a turning point is not taken for rest), checking the contact inequalities at every
+/// accepted step. Returns the steps taken.
 fn run_to_rest(bearing: &mut Bearing, velocity: f64, max_steps: usize) -> usize {
+    let mut quiet = 0;
     for step in 1..=max_steps {
         bearing.step().unwrap();
         check_complementarity(bearing);
         let shaft = bearing.shaft();
         if shaft.u.abs() < velocity && shaft.v.abs() < velocity {
-            return step;
+            quiet += 1;
+            if quiet == 600 {
+                return step;
+            }
+        } else {
+            quiet = 0;
         }
     }
     panic!("no rest within {max_steps} steps: {:?}", bearing.shaft());

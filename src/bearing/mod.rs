@@ -18,6 +18,7 @@ use crate::model::{
 use std::fmt;
 
 pub use snapshot::StateError;
+pub use step::SolverProfile;
 
 /// Position and velocity of the shaft centre (dimensionless: position in units of c, time in
 /// units of 1/ν).
@@ -66,6 +67,9 @@ pub struct StepReport {
     pub dt: f64,
     /// Newton iterations spent, over all active-set passes and step cuts.
     pub newton_iterations: usize,
+    /// Jacobians formed and factored (fewer than the iterations when a factorisation is
+    /// carried over, see `SolverControls::reuse_jacobian`).
+    pub linearisations: usize,
     /// Active-set passes (1 when the contact modes of the last step held).
     pub active_set_passes: usize,
     /// How many times the step was halved.
@@ -162,8 +166,19 @@ pub struct Bearing {
     steps: u64,
     contact_changes: u64,
     last: StepReport,
-    /// Scratch space of the solver; not part of the state.
+    /// The state before the last step, for the predictor.
+    history: Option<History>,
+    /// What the factorisation in `work` was formed from, if one is there to carry over.
+    linearisation: Option<step::Linearisation>,
+    /// Scratch space of the solver; its factors are described by `linearisation`.
     work: step::Workspace,
+}
+
+/// The state one step back and the length of that step.
+#[derive(Debug, Clone, PartialEq)]
+struct History {
+    state: Vec<f64>,
+    dt: f64,
 }
 
 /// A read-only view of one shell of a [`Bearing`].
@@ -200,6 +215,8 @@ impl Bearing {
             steps: 0,
             contact_changes: 0,
             last: StepReport::default(),
+            history: None,
+            linearisation: None,
             work,
             state,
             disc,
@@ -400,6 +417,17 @@ impl Bearing {
     /// The report of the last accepted step.
     pub fn last_step(&self) -> StepReport {
         self.last
+    }
+
+    /// Starts (true) or stops collecting where the solver's time goes; starting clears
+    /// what was collected. Profiling reads the clock a few times an iteration.
+    pub fn set_profiling(&mut self, on: bool) {
+        self.work.set_profiling(on);
+    }
+
+    /// Where the solver's time went since profiling was started (`None` if it is off).
+    pub fn profile(&self) -> Option<SolverProfile> {
+        self.work.profile()
     }
 }
 

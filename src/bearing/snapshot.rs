@@ -5,8 +5,10 @@
 //! time, counters, contact modes, the last step report and the solution vector, so a state
 //! restored in another process steps on bit for bit like the original.
 
+use super::History;
+use super::step::Linearisation;
 use super::{Bearing, StepReport};
-use crate::model::{ContactModes, Parameters, SolverControls};
+use crate::model::{ContactModes, LinearSolver, Parameters, SolverControls, StepInputs};
 use std::fmt;
 
 const MAGIC: &[u8; 4] = b"SHBR";
@@ -67,6 +69,19 @@ impl Writer {
         self.u64(v.len() as u64);
         self.0.extend(v.iter().map(|&b| u8::from(b)));
     }
+    fn vector(&mut self, v: &[f64]) {
+        self.u64(v.len() as u64);
+        for &x in v {
+            self.f64(x);
+        }
+    }
+    fn flag(&mut self, on: bool) {
+        self.0.push(u8::from(on));
+    }
+    fn modes(&mut self, modes: &ContactModes) {
+        self.bools(&modes.spring);
+        self.bools(&modes.shell);
+    }
 }
 
 struct Reader<'a>(&'a [u8]);
@@ -109,6 +124,37 @@ impl Reader<'_> {
             })
             .collect()
     }
+    /// A vector that must have `expected` entries, all finite.
+    fn vector(&mut self, expected: usize) -> Result<Vec<f64>, StateError> {
+        let n = self.usize()?;
+        if n != expected {
+            return Err(StateError::Mismatch(format!(
+                "{n} unknowns where the parameters give {expected}"
+            )));
+        }
+        let v = (0..n)
+            .map(|_| self.f64())
+            .collect::<Result<Vec<f64>, _>>()?;
+        if v.iter().any(|x| !x.is_finite()) {
+            return Err(StateError::Mismatch(
+                "non-finite values in the state".into(),
+            ));
+        }
+        Ok(v)
+    }
+    fn flag(&mut self) -> Result<bool, StateError> {
+        match self.take(1)?[0] {
+            0 => Ok(false),
+            1 => Ok(true),
+            _ => Err(StateError::Mismatch("flag not 0 or 1".into())),
+        }
+    }
+    fn modes(&mut self, shells: usize) -> Result<ContactModes, StateError> {
+        Ok(ContactModes {
+            spring: self.bools(shells)?,
+            shell: self.bools(shells)?,
+        })
+    }
 }
 
 fn write_parameters(w: &mut Writer, p: &Parameters) {
@@ -140,9 +186,12 @@ fn write_parameters(w: &mut Writer, p: &Parameters) {
         p.solver.newton_tolerance,
         p.solver.contact_tolerance,
         p.solver.steady_velocity,
+        p.solver.max_contraction,
     ] {
         w.f64(v);
     }
+    w.flag(p.solver.reuse_jacobian);
+    w.flag(p.solver.linear_solver == LinearSolver::Dense);
     for v in [
         p.solver.max_newton_iterations,
         p.solver.max_active_set_passes,
@@ -155,10 +204,11 @@ fn write_parameters(w: &mut Writer, p: &Parameters) {
 fn read_parameters(r: &mut Reader) -> Result<Parameters, StateError> {
     let shells = r.usize()?;
     let intervals = r.usize()?;
-    let mut f = [0.0; 25];
+    let mut f = [0.0; 26];
     for v in &mut f {
         *v = r.f64()?;
     }
+    let (reuse_jacobian, dense) = (r.flag()?, r.flag()?);
     let (max_newton_iterations, max_active_set_passes, max_step_cuts) =
         (r.usize()?, r.usize()?, r.usize()?);
     Ok(Parameters {
@@ -187,6 +237,13 @@ fn read_parameters(r: &mut Reader) -> Result<Parameters, StateError> {
             newton_tolerance: f[22],
             contact_tolerance: f[23],
             steady_velocity: f[24],
+            max_contraction: f[25],
+            reuse_jacobian,
+            linear_solver: if dense {
+                LinearSolver::Dense
+            } else {
+                LinearSolver::BandedSchur
+            },
             max_newton_iterations,
             max_active_set_passes,
             max_step_cuts,
@@ -205,17 +262,30 @@ impl Bearing {
         w.f64(self.last.dt);
         for v in [
             self.last.newton_iterations,
+            self.last.linearisations,
             self.last.active_set_passes,
             self.last.step_cuts,
             self.last.contact_changes,
         ] {
             w.u64(v as u64);
         }
-        w.bools(&self.modes.spring);
-        w.bools(&self.modes.shell);
-        w.u64(self.state.len() as u64);
-        for &v in &self.state {
-            w.f64(v);
+        w.modes(&self.modes);
+        w.vector(&self.state);
+        // The predictor's history and the point the carried-over Jacobian was formed at:
+        // the next step depends on both.
+        w.flag(self.history.is_some());
+        if let Some(history) = &self.history {
+            w.f64(history.dt);
+            w.vector(&history.state);
+        }
+        w.flag(self.linearisation.is_some());
+        if let Some(lin) = &self.linearisation {
+            w.f64(lin.inputs.dt);
+            w.f64(lin.inputs.bearing_number);
+            w.f64(lin.inputs.load[0]);
+            w.f64(lin.inputs.load[1]);
+            w.modes(&lin.modes);
+            w.vector(&lin.point);
         }
         let payload = w.0;
         let mut out = Vec::with_capacity(payload.len() + 24);
@@ -265,33 +335,45 @@ impl Bearing {
         bearing.last = StepReport {
             dt: r.f64()?,
             newton_iterations: r.usize()?,
+            linearisations: r.usize()?,
             active_set_passes: r.usize()?,
             step_cuts: r.usize()?,
             contact_changes: r.usize()?,
         };
-        let shells = bearing.shells();
-        bearing.modes = ContactModes {
-            spring: r.bools(shells)?,
-            shell: r.bools(shells)?,
+        let (shells, n) = (bearing.shells(), bearing.state.len());
+        bearing.modes = r.modes(shells)?;
+        bearing.state = r.vector(n)?;
+        bearing.history = if r.flag()? {
+            let dt = r.f64()?;
+            Some(History {
+                dt,
+                state: r.vector(n)?,
+            })
+        } else {
+            None
         };
-        let len = r.usize()?;
-        if len != bearing.state.len() {
-            return Err(StateError::Mismatch(format!(
-                "{len} unknowns where the parameters give {}",
-                bearing.state.len()
-            )));
-        }
-        for v in &mut bearing.state {
-            *v = r.f64()?;
-        }
+        bearing.linearisation = if r.flag()? {
+            let inputs = StepInputs {
+                dt: r.f64()?,
+                bearing_number: r.f64()?,
+                load: [r.f64()?, r.f64()?],
+            };
+            Some(Linearisation {
+                inputs,
+                modes: r.modes(shells)?,
+                point: r.vector(n)?,
+            })
+        } else {
+            None
+        };
         if !r.0.is_empty() {
             return Err(StateError::Truncated);
         }
-        if !bearing.time.is_finite() || bearing.state.iter().any(|v| !v.is_finite()) {
-            return Err(StateError::Mismatch(
-                "non-finite values in the state".into(),
-            ));
+        if !bearing.time.is_finite() {
+            return Err(StateError::Mismatch("non-finite time".into()));
         }
+        // Form the carried-over factorisation again, exactly as the original had it.
+        bearing.refactor();
         Ok(bearing)
     }
 }

@@ -1,17 +1,48 @@
 //! One time step: Newton on the whole system inside the active-set loop, inside step cutting.
 
 use super::{Bearing, StepError, StepReport};
-use crate::model::{ContactModes, Discretisation, NodeVar, OldLevel, ShellVar, StepInputs};
+use crate::model::{
+    ContactModes, Discretisation, LinearSolver, NodeVar, OldLevel, ShellVar, StepInputs,
+};
 use crate::numerics::newton::{self, Convergence, NewtonOutcome, NewtonSystem};
-use crate::numerics::{BorderedError, BorderedSystem};
+use crate::numerics::{BorderedError, BorderedProfile, BorderedSystem};
+use nalgebra::{DVector, Dyn, LU};
+use std::time::{Duration, Instant};
 
-/// Scratch space of a step, kept between steps to avoid allocating.
+/// Where the solver's time went, accumulated while profiling is on
+/// ([`Bearing::set_profiling`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SolverProfile {
+    /// Evaluating residuals.
+    pub residual: Duration,
+    /// Assembling Jacobians.
+    pub jacobian: Duration,
+    /// The bordered solve's parts: banded factorisation, banded substitutions, Schur
+    /// complement.
+    pub bordered: BorderedProfile,
+    /// Dense LU factorisations and solves ([`LinearSolver::Dense`] only).
+    pub dense: Duration,
+}
+
+/// What a factorisation in the workspace was formed from. Enough to form it again exactly,
+/// so that a restored state steps on bit for bit.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Linearisation {
+    pub(super) point: Vec<f64>,
+    pub(super) inputs: StepInputs,
+    pub(super) modes: ContactModes,
+}
+
+/// Scratch space of a step, kept between steps to avoid allocating. Not part of the state,
+/// except through [`Bearing::linearisation`], which says what its factors are.
 #[derive(Debug, Clone)]
 pub(super) struct Workspace {
     system: BorderedSystem,
-    residual: Vec<f64>,
+    dense: Option<LU<f64, Dyn, Dyn>>,
     update: Vec<f64>,
     trial: Vec<f64>,
+    old: OldLevel,
+    profile: Option<SolverProfile>,
 }
 
 impl Workspace {
@@ -19,10 +50,28 @@ impl Workspace {
         let n = disc.layout.len();
         Workspace {
             system: disc.new_system(),
-            residual: vec![0.0; n],
+            dense: None,
             update: vec![0.0; n],
             trial: vec![0.0; n],
+            old: OldLevel {
+                state: Vec::with_capacity(n),
+                divergence: Vec::new(),
+                force: [0.0; 2],
+            },
+            profile: None,
         }
+    }
+
+    pub(super) fn profile(&self) -> Option<SolverProfile> {
+        self.profile.map(|mut p| {
+            p.bordered = self.system.profile.unwrap_or_default();
+            p
+        })
+    }
+
+    pub(super) fn set_profiling(&mut self, on: bool) {
+        self.profile = on.then(SolverProfile::default);
+        self.system.profile = on.then(BorderedProfile::default);
     }
 }
 
@@ -62,9 +111,9 @@ impl Failure {
     }
 }
 
-/// Why a Newton direction could not be computed.
+/// Why a residual or a factorisation could not be computed.
 #[derive(Debug, Clone, PartialEq)]
-enum DirectionError {
+enum SolveError {
     /// An iterate with h ≤ 0 at (shell, node).
     Film(usize, usize),
     /// An iterate with p ≤ 0 at (shell, node).
@@ -72,45 +121,128 @@ enum DirectionError {
     Linear(BorderedError),
 }
 
+/// True for v ≤ 0 and for NaN.
+fn not_positive(v: f64) -> bool {
+    v.is_nan() || v <= 0.0
+}
+
+/// The first (shell, node) where p or h is not positive.
+fn unphysical(disc: &Discretisation, x: &[f64]) -> Option<SolveError> {
+    let l = &disc.layout;
+    for shell in 0..l.shells {
+        for j in 0..l.nodes {
+            if not_positive(x[l.mesh(shell, j, NodeVar::Film)]) {
+                return Some(SolveError::Film(shell, j));
+            }
+            if not_positive(x[l.mesh(shell, j, NodeVar::Pressure)]) {
+                return Some(SolveError::Pressure(shell, j));
+            }
+        }
+    }
+    None
+}
+
 /// The system of one step with fixed contact modes, for [`newton::solve`].
 struct StepProblem<'a> {
     disc: &'a Discretisation,
     old: &'a OldLevel,
-    inputs: &'a StepInputs,
+    inputs: StepInputs,
     modes: &'a ContactModes,
     system: &'a mut BorderedSystem,
-    residual: &'a mut Vec<f64>,
+    dense: &'a mut Option<LU<f64, Dyn, Dyn>>,
+    profile: &'a mut Option<SolverProfile>,
+    /// Set by `linearise`: what the factors now in the workspace were formed from.
+    linearisation: &'a mut Option<Linearisation>,
 }
 
-impl NewtonSystem for StepProblem<'_> {
-    type Error = DirectionError;
-
-    fn direction(&mut self, x: &[f64], dx: &mut [f64]) -> Result<(), DirectionError> {
-        let l = &self.disc.layout;
-        for shell in 0..l.shells {
-            for j in 0..l.nodes {
-                if not_positive(x[l.mesh(shell, j, NodeVar::Film)]) {
-                    return Err(DirectionError::Film(shell, j));
-                }
-                if not_positive(x[l.mesh(shell, j, NodeVar::Pressure)]) {
-                    return Err(DirectionError::Pressure(shell, j));
-                }
+impl StepProblem<'_> {
+    fn time<T>(
+        profile: &mut Option<SolverProfile>,
+        part: fn(&mut SolverProfile) -> &mut Duration,
+        f: impl FnOnce() -> T,
+    ) -> T {
+        match profile {
+            None => f(),
+            Some(p) => {
+                let start = Instant::now();
+                let value = f();
+                *part(p) += start.elapsed();
+                value
             }
         }
-        self.disc
-            .residual(x, self.old, self.inputs, self.modes, self.residual);
-        for (d, r) in dx.iter_mut().zip(self.residual.iter()) {
-            *d = -r;
-        }
-        self.disc.jacobian(x, self.inputs, self.modes, self.system);
-        self.system.factor().map_err(DirectionError::Linear)?;
-        self.system.solve(dx).map_err(DirectionError::Linear)
     }
 }
 
-/// True for v ≤ 0 and for NaN.
-fn not_positive(v: f64) -> bool {
-    v.is_nan() || v <= 0.0
+impl NewtonSystem for StepProblem<'_> {
+    type Error = SolveError;
+
+    fn residual(&mut self, x: &[f64], residual: &mut [f64]) -> Result<(), SolveError> {
+        if let Some(error) = unphysical(self.disc, x) {
+            return Err(error);
+        }
+        let (disc, old, inputs, modes) = (self.disc, self.old, &self.inputs, self.modes);
+        Self::time(
+            self.profile,
+            |p| &mut p.residual,
+            || disc.residual(x, old, inputs, modes, residual),
+        );
+        Ok(())
+    }
+
+    fn linearise(&mut self, x: &[f64]) -> Result<(), SolveError> {
+        if let Some(error) = unphysical(self.disc, x) {
+            return Err(error);
+        }
+        *self.linearisation = None;
+        let (disc, inputs, modes) = (self.disc, &self.inputs, self.modes);
+        let system = &mut *self.system;
+        Self::time(
+            self.profile,
+            |p| &mut p.jacobian,
+            || disc.jacobian(x, inputs, modes, system),
+        );
+        match disc.params.solver.linear_solver {
+            LinearSolver::BandedSchur => {
+                self.system.factor().map_err(SolveError::Linear)?;
+            }
+            LinearSolver::Dense => {
+                let system = &*self.system;
+                let lu = Self::time(self.profile, |p| &mut p.dense, || system.to_dense().lu());
+                if !lu.is_invertible() {
+                    return Err(SolveError::Linear(BorderedError::SingularSchur));
+                }
+                *self.dense = Some(lu);
+            }
+        }
+        *self.linearisation = Some(Linearisation {
+            point: x.to_vec(),
+            inputs: self.inputs,
+            modes: self.modes.clone(),
+        });
+        Ok(())
+    }
+
+    fn solve(&mut self, rhs: &mut [f64]) -> Result<(), SolveError> {
+        match self.disc.params.solver.linear_solver {
+            LinearSolver::BandedSchur => self.system.solve(rhs).map_err(SolveError::Linear),
+            LinearSolver::Dense => {
+                let lu = self
+                    .dense
+                    .as_ref()
+                    .ok_or(SolveError::Linear(BorderedError::SingularSchur))?;
+                let solved = Self::time(
+                    self.profile,
+                    |p| &mut p.dense,
+                    || {
+                        let mut b = DVector::from_column_slice(rhs);
+                        lu.solve_mut(&mut b)
+                            .then(|| rhs.copy_from_slice(b.as_slice()))
+                    },
+                );
+                solved.ok_or(SolveError::Linear(BorderedError::SingularSchur))
+            }
+        }
+    }
 }
 
 impl Bearing {
@@ -132,6 +264,22 @@ impl Bearing {
         }
     }
 
+    /// The first iterate of a step: the last state extrapolated linearly from the one
+    /// before, unless that makes p or h non-positive somewhere.
+    fn predict(&self, dt: f64, out: &mut Vec<f64>) {
+        out.clear();
+        out.extend_from_slice(&self.state);
+        if let Some(history) = &self.history {
+            let ratio = dt / history.dt;
+            for (x, (now, before)) in out.iter_mut().zip(self.state.iter().zip(&history.state)) {
+                *x = now + ratio * (now - before);
+            }
+            if unphysical(&self.disc, out).is_some() {
+                out.copy_from_slice(&self.state);
+            }
+        }
+    }
+
     /// One step of `dt` with the active-set loop; the state changes only on success.
     fn try_step(&mut self, dt: f64, report: &mut StepReport) -> Result<(), Failure> {
         let controls = self.disc.params.solver.clone();
@@ -140,67 +288,151 @@ impl Bearing {
             bearing_number: self.disc.params.bearing_number,
             load: self.disc.params.load,
         };
-        let old = self.disc.old_level(&self.state, inputs.bearing_number);
+        let mut work = std::mem::replace(&mut self.work, Workspace::new_empty());
+        self.disc
+            .update_old_level(&self.state, inputs.bearing_number, &mut work.old);
         let convergence = Convergence {
             tolerance: controls.newton_tolerance,
             max_iterations: controls.max_newton_iterations,
+            max_rate: if controls.reuse_jacobian {
+                controls.max_contraction
+            } else {
+                0.0
+            },
         };
         let mut modes = self.modes.clone();
-        let mut tried = vec![modes.clone()];
-        for _ in 0..controls.max_active_set_passes {
+        let mut tried: Vec<ContactModes> = Vec::new();
+        let result = loop {
+            if tried.len() == controls.max_active_set_passes {
+                break Err(Failure::Infeasible { dt });
+            }
             report.active_set_passes += 1;
+            let mut trial = std::mem::take(&mut work.trial);
+            self.predict(dt, &mut trial);
+            let reuse = controls.reuse_jacobian
+                && self.linearisation.as_ref().is_some_and(|l| {
+                    l.inputs.dt == inputs.dt
+                        && l.inputs.bearing_number == inputs.bearing_number
+                        && l.modes == modes
+                });
             let Workspace {
                 system,
-                residual,
+                dense,
                 update,
-                trial,
-            } = &mut self.work;
-            trial.copy_from_slice(&self.state);
+                old,
+                profile,
+                ..
+            } = &mut work;
             let mut problem = StepProblem {
                 disc: &self.disc,
-                old: &old,
-                inputs: &inputs,
+                old,
+                inputs,
                 modes: &modes,
                 system,
-                residual,
+                dense,
+                profile,
+                linearisation: &mut self.linearisation,
             };
-            let outcome = newton::solve(&mut problem, trial, update, &convergence);
+            let outcome = newton::solve(&mut problem, &mut trial, update, &convergence, reuse);
             report.newton_iterations += outcome.iterations();
+            report.linearisations += outcome.linearisations();
             match outcome {
                 NewtonOutcome::Converged { .. } => {}
                 NewtonOutcome::Failed {
-                    error: DirectionError::Film(shell, j),
+                    error: SolveError::Film(shell, j),
                     ..
                 } => {
-                    return Err(Failure::Film {
+                    work.trial = trial;
+                    break Err(Failure::Film {
                         shell,
                         x: self.disc.mesh.nodes[j],
                     });
                 }
                 other => {
-                    return Err(Failure::Newton {
+                    work.trial = trial;
+                    break Err(Failure::Newton {
                         dt,
                         iterations: other.iterations(),
                         reason: describe(&other, &self.disc),
                     });
                 }
             }
-            if !switch_infeasible(&self.disc, trial, controls.contact_tolerance, &mut modes) {
+            tried.push(modes.clone());
+            if !switch_infeasible(&self.disc, &trial, controls.contact_tolerance, &mut modes) {
                 let changes = modes.changes_from(&self.modes);
-                std::mem::swap(&mut self.state, trial);
+                let previous = std::mem::replace(&mut self.state, trial);
+                work.trial = match self.history.take() {
+                    Some(history) => history.state,
+                    None => Vec::with_capacity(previous.len()),
+                };
+                self.history = Some(super::History {
+                    state: previous,
+                    dt,
+                });
                 self.modes = modes;
                 self.time += dt;
                 self.steps += 1;
                 self.contact_changes += changes as u64;
                 report.contact_changes += changes;
-                return Ok(());
+                break Ok(());
             }
+            work.trial = trial;
             if tried.contains(&modes) {
-                break;
+                break Err(Failure::Infeasible { dt });
             }
-            tried.push(modes.clone());
+        };
+        self.work = work;
+        result
+    }
+
+    /// Forms and factors the Jacobian recorded in `linearisation` again (after a restore),
+    /// so that the next step starts from the same factors as the original run did.
+    pub(super) fn refactor(&mut self) {
+        let Some(record) = self.linearisation.clone() else {
+            return;
+        };
+        let mut work = std::mem::replace(&mut self.work, Workspace::new_empty());
+        self.disc
+            .update_old_level(&self.state, record.inputs.bearing_number, &mut work.old);
+        let Workspace {
+            system,
+            dense,
+            old,
+            profile,
+            ..
+        } = &mut work;
+        let mut problem = StepProblem {
+            disc: &self.disc,
+            old,
+            inputs: record.inputs,
+            modes: &record.modes,
+            system,
+            dense,
+            profile,
+            linearisation: &mut self.linearisation,
+        };
+        if problem.linearise(&record.point).is_err() {
+            self.linearisation = None;
         }
-        Err(Failure::Infeasible { dt })
+        self.work = work;
+    }
+}
+
+impl Workspace {
+    /// A placeholder holding no storage, while the real one is lent out.
+    fn new_empty() -> Self {
+        Workspace {
+            system: BorderedSystem::new(&[], 0, 0, 0),
+            dense: None,
+            update: Vec::new(),
+            trial: Vec::new(),
+            old: OldLevel {
+                state: Vec::new(),
+                divergence: Vec::new(),
+                force: [0.0; 2],
+            },
+            profile: None,
+        }
     }
 }
 
@@ -238,7 +470,7 @@ fn switch_infeasible(
     changed
 }
 
-fn describe(outcome: &NewtonOutcome<DirectionError>, disc: &Discretisation) -> String {
+fn describe(outcome: &NewtonOutcome<SolveError>, disc: &Discretisation) -> String {
     match outcome {
         NewtonOutcome::Converged { .. } => "converged".into(),
         NewtonOutcome::Diverged { update, .. } => format!("diverged (scaled update {update:e})"),
@@ -246,17 +478,17 @@ fn describe(outcome: &NewtonOutcome<DirectionError>, disc: &Discretisation) -> S
             format!("no convergence within the iteration bound (scaled update {update:e})")
         }
         NewtonOutcome::Failed { error, .. } => match error {
-            DirectionError::Film(shell, j) => format!(
+            SolveError::Film(shell, j) => format!(
                 "film thickness not positive on shell {} at x = {}",
                 shell + 1,
                 disc.mesh.nodes[*j]
             ),
-            DirectionError::Pressure(shell, j) => format!(
+            SolveError::Pressure(shell, j) => format!(
                 "pressure not positive on shell {} at x = {}",
                 shell + 1,
                 disc.mesh.nodes[*j]
             ),
-            DirectionError::Linear(e) => format!("linear solve failed: {e}"),
+            SolveError::Linear(e) => format!("linear solve failed: {e}"),
         },
     }
 }

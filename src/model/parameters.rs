@@ -78,6 +78,26 @@ pub struct SolverControls {
     /// The shaft is steady when both velocity components are below this in magnitude
     /// (the paper's "zero to four decimal places").
     pub steady_velocity: f64,
+    /// Carry the factorised Jacobian over from step to step and from iteration to iteration
+    /// while Newton contracts by at least `max_contraction` (modified Newton); otherwise form
+    /// it at every iteration (full Newton). Either way the same tolerance ends the iteration.
+    pub reuse_jacobian: bool,
+    /// With `reuse_jacobian`: renew the Jacobian when an update shrinks by less than this
+    /// factor against the one before.
+    pub max_contraction: f64,
+    /// How each Newton step's linear system is solved.
+    pub linear_solver: LinearSolver,
+}
+
+/// The linear solver of the Newton step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LinearSolver {
+    /// The paper's method: banded LU of each shell's block and the Schur complement.
+    #[default]
+    BandedSchur,
+    /// One dense LU (nalgebra) of the whole Jacobian: the baseline that shows what the
+    /// structure is worth. Much slower; for benchmarks and checks.
+    Dense,
 }
 
 impl Default for SolverControls {
@@ -89,6 +109,9 @@ impl Default for SolverControls {
             max_step_cuts: 10,
             contact_tolerance: 1e-9,
             steady_velocity: 1e-4,
+            reuse_jacobian: true,
+            max_contraction: 0.2,
+            linear_solver: LinearSolver::BandedSchur,
         }
     }
 }
@@ -306,6 +329,12 @@ impl SolverControls {
             self.steady_velocity,
             self.steady_velocity > 0.0,
             "a finite number > 0",
+        )?;
+        check(
+            "solver.max_contraction",
+            self.max_contraction,
+            self.max_contraction > 0.0 && self.max_contraction < 1.0,
+            "a factor strictly between 0 and 1",
         )
     }
 }

@@ -203,25 +203,34 @@ impl Discretisation {
 
     /// What time level n contributes to a step from `state` at bearing number Λ.
     pub fn old_level(&self, state: &[f64], bearing_number: f64) -> OldLevel {
+        let mut old = OldLevel {
+            state: Vec::new(),
+            divergence: Vec::new(),
+            force: [0.0; 2],
+        };
+        self.update_old_level(state, bearing_number, &mut old);
+        old
+    }
+
+    /// [`Discretisation::old_level`] into `old`, reusing its storage.
+    pub fn update_old_level(&self, state: &[f64], bearing_number: f64, old: &mut OldLevel) {
         let l = &self.layout;
         let scheme = self.reynolds(&StepInputs {
             dt: 0.0,
             bearing_number,
             load: [0.0; 2],
         });
-        let mut divergence = vec![0.0; l.shells * l.nodes];
-        for (shell, out) in divergence.chunks_mut(l.nodes).enumerate() {
+        old.state.clear();
+        old.state.extend_from_slice(state);
+        old.divergence.resize(l.shells * l.nodes, 0.0);
+        for (shell, out) in old.divergence.chunks_mut(l.nodes).enumerate() {
             scheme.divergence(
                 |j| state[l.mesh(shell, j, NodeVar::Pressure)],
                 |j| state[l.mesh(shell, j, NodeVar::Film)],
                 out,
             );
         }
-        OldLevel {
-            state: state.to_vec(),
-            divergence,
-            force: self.total_force(state),
-        }
+        old.force = self.total_force(state);
     }
 
     /// The residual F(x) of the step from `old` with `inputs` and contact `modes`.

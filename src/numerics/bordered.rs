@@ -16,8 +16,9 @@
 //! same entries) and a few rows of P (stored as index/value pairs).
 
 use super::banded::{BandLu, BandMatrix, SingularMatrix};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, Dyn, LU};
 use std::fmt;
+use std::time::{Duration, Instant};
 
 /// A column of B restricted to one block: the same `values` stand in each border column of
 /// `columns` (for example, a film equation depends alike on the shaft position x_S and on
@@ -77,6 +78,43 @@ impl fmt::Display for BorderedError {
 
 impl std::error::Error for BorderedError {}
 
+/// Time spent in each part of the bordered solve, when profiling is on.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BorderedProfile {
+    /// Banded LU of the blocks A_i.
+    pub band_factor: Duration,
+    /// Banded forward and back substitutions (A⁻¹B and A⁻¹c, steps 1, 2 and 4).
+    pub band_solve: Duration,
+    /// Forming S = Q − P A⁻¹ B, its dense LU and the dense solve (step 3).
+    pub schur: Duration,
+}
+
+impl BorderedProfile {
+    /// Adds `other` to `self`.
+    pub fn accumulate(&mut self, other: &BorderedProfile) {
+        self.band_factor += other.band_factor;
+        self.band_solve += other.band_solve;
+        self.schur += other.schur;
+    }
+}
+
+/// A stopwatch that costs nothing when profiling is off.
+struct Lap(Option<Instant>);
+
+impl Lap {
+    fn start(on: bool) -> Self {
+        Lap(on.then(Instant::now))
+    }
+    /// Adds the time since the last lap to `into` and starts the next lap.
+    fn add(&mut self, into: &mut Duration) {
+        if let Some(start) = self.0 {
+            let now = Instant::now();
+            *into += now - start;
+            self.0 = Some(now);
+        }
+    }
+}
+
 /// The whole matrix [A B; P Q] and the work space of its Schur-complement solve.
 #[derive(Debug, Clone)]
 pub struct BorderedSystem {
@@ -88,6 +126,10 @@ pub struct BorderedSystem {
     /// A_i⁻¹ of each coupling vector, per block.
     solved: Vec<Vec<Vec<f64>>>,
     schur: DMatrix<f64>,
+    schur_lu: Option<LU<f64, Dyn, Dyn>>,
+    reduced: DVector<f64>,
+    /// Time spent, accumulated while `Some`.
+    pub profile: Option<BorderedProfile>,
 }
 
 impl BorderedSystem {
@@ -118,6 +160,9 @@ impl BorderedSystem {
             corner: DMatrix::zeros(border, border),
             factors,
             schur: DMatrix::zeros(border, border),
+            schur_lu: None,
+            reduced: DVector::zeros(border),
+            profile: None,
         }
     }
 
@@ -131,8 +176,12 @@ impl BorderedSystem {
         self.blocks.iter().map(|b| b.matrix.order()).sum::<usize>() + self.border()
     }
 
-    /// Factors every A_i and forms the Schur complement S = Q − P A⁻¹ B.
+    /// Factors every A_i, forms the Schur complement S = Q − P A⁻¹ B and factors it: after
+    /// this, [`BorderedSystem::solve`] serves any number of right-hand sides.
     pub fn factor(&mut self) -> Result<(), BorderedError> {
+        let mut profile = self.profile.unwrap_or_default();
+        let mut lap = Lap::start(self.profile.is_some());
+        self.schur_lu = None;
         self.schur.copy_from(&self.corner);
         for (index, block) in self.blocks.iter().enumerate() {
             let lu = &mut self.factors[index];
@@ -141,6 +190,7 @@ impl BorderedSystem {
                     block: index,
                     cause,
                 })?;
+            lap.add(&mut profile.band_factor);
             let solved = &mut self.solved[index];
             solved.resize(block.couplings.len(), Vec::new());
             for (w, coupling) in solved.iter_mut().zip(&block.couplings) {
@@ -148,6 +198,7 @@ impl BorderedSystem {
                 w.extend_from_slice(&coupling.values);
                 lu.solve(w);
             }
+            lap.add(&mut profile.band_solve);
             for border_row in &block.border_rows {
                 for (w, coupling) in solved.iter().zip(&block.couplings) {
                     let dot: f64 = border_row.entries.iter().map(|&(k, v)| v * w[k]).sum();
@@ -156,22 +207,40 @@ impl BorderedSystem {
                     }
                 }
             }
+            lap.add(&mut profile.schur);
         }
-        Ok(())
+        let lu = self.schur.clone().lu();
+        let regular = lu.is_invertible();
+        self.schur_lu = regular.then_some(lu);
+        lap.add(&mut profile.schur);
+        if let Some(p) = &mut self.profile {
+            *p = profile;
+        }
+        if regular {
+            Ok(())
+        } else {
+            Err(BorderedError::SingularSchur)
+        }
     }
 
     /// Solves the system for the right-hand side `rhs` = [c; d] in place, after
-    /// [`BorderedSystem::factor`].
-    pub fn solve(&self, rhs: &mut [f64]) -> Result<(), BorderedError> {
+    /// [`BorderedSystem::factor`]. Does not allocate.
+    pub fn solve(&mut self, rhs: &mut [f64]) -> Result<(), BorderedError> {
         assert_eq!(
             rhs.len(),
             self.order(),
             "right-hand side has the wrong length"
         );
-        let mesh_len = self.order() - self.border();
+        let Some(schur_lu) = &self.schur_lu else {
+            return Err(BorderedError::SingularSchur);
+        };
+        let mut profile = self.profile.unwrap_or_default();
+        let mut lap = Lap::start(self.profile.is_some());
+        let mesh_len = rhs.len() - self.corner.nrows();
         let (c, d) = rhs.split_at_mut(mesh_len);
-        // Steps 1 and the right-hand side of step 3: z = A⁻¹c, d − P z.
-        let mut reduced = DVector::from_column_slice(d);
+        // Step 1 and the right-hand side of step 3: z = A⁻¹c, d − P z.
+        let reduced = &mut self.reduced;
+        reduced.as_mut_slice().copy_from_slice(d);
         let mut offset = 0;
         for (index, block) in self.blocks.iter().enumerate() {
             let n = block.matrix.order();
@@ -183,15 +252,13 @@ impl BorderedSystem {
             }
             offset += n;
         }
+        lap.add(&mut profile.band_solve);
         // Step 3: the small dense system.
-        let lu = self.schur.clone().lu();
-        if !lu.solve_mut(&mut reduced) {
-            return Err(BorderedError::SingularSchur);
-        }
-        if reduced.iter().any(|v| !v.is_finite()) {
+        if !schur_lu.solve_mut(reduced) || reduced.iter().any(|v| !v.is_finite()) {
             return Err(BorderedError::SingularSchur);
         }
         d.copy_from_slice(reduced.as_slice());
+        lap.add(&mut profile.schur);
         // Step 4: x₁ = z − W x₂.
         let mut offset = 0;
         for (index, block) in self.blocks.iter().enumerate() {
@@ -206,6 +273,10 @@ impl BorderedSystem {
                 }
             }
             offset += n;
+        }
+        lap.add(&mut profile.band_solve);
+        if let Some(p) = &mut self.profile {
+            *p = profile;
         }
         Ok(())
     }

@@ -6,5 +6,5 @@ pub mod bordered;
 pub mod newton;
 
 pub use banded::{BandLu, BandMatrix, SingularMatrix};
-pub use bordered::{Block, BorderRow, BorderedError, BorderedSystem, Coupling};
+pub use bordered::{Block, BorderRow, BorderedError, BorderedProfile, BorderedSystem, Coupling};
 pub use newton::{Convergence, NewtonOutcome, NewtonSystem};

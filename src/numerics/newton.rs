@@ -1,24 +1,36 @@
 //! Newton's method over a residual and a linear solve (paper, section 3: "a matrix method
 //! solving all the equations in one large Newton iteration").
 //!
-//! The caller's [`NewtonSystem`] evaluates the residual and solves with its Jacobian; this
-//! module owns only the iteration and the convergence test, whose outcomes are explicit.
+//! The caller's [`NewtonSystem`] evaluates the residual, forms and factors its Jacobian, and
+//! solves with the factors; this module owns the iteration and the convergence test, whose
+//! outcomes are explicit. A factorisation may be carried over from an earlier solve
+//! (modified Newton, as stiff integrators do): it is kept while the iteration contracts fast
+//! enough and renewed at the current iterate when it does not. Either way the iteration
+//! stops on the same test, so the answer agrees with full Newton to within the tolerance.
 
-/// A nonlinear system F(x) = 0 that can produce Newton directions.
+/// A nonlinear system F(x) = 0 with a factorable Jacobian.
 pub trait NewtonSystem {
-    /// Why a direction could not be computed (a singular Jacobian, an unphysical iterate).
+    /// Why a residual or a factorisation could not be computed (a singular Jacobian, an
+    /// unphysical iterate).
     type Error;
-    /// Writes into `dx` the solution of J(x) dx = −F(x).
-    fn direction(&mut self, x: &[f64], dx: &mut [f64]) -> Result<(), Self::Error>;
+    /// Writes F(x) into `residual`.
+    fn residual(&mut self, x: &[f64], residual: &mut [f64]) -> Result<(), Self::Error>;
+    /// Forms and factors the Jacobian J(x).
+    fn linearise(&mut self, x: &[f64]) -> Result<(), Self::Error>;
+    /// Overwrites `rhs` with J⁻¹ rhs, J the last linearisation.
+    fn solve(&mut self, rhs: &mut [f64]) -> Result<(), Self::Error>;
 }
 
-/// When to stop iterating.
+/// When to stop iterating, and when to renew the Jacobian.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Convergence {
     /// Converged when max_i |dx_i| / max(1, |x_i|) falls below this.
     pub tolerance: f64,
     /// Give up after this many iterations.
     pub max_iterations: usize,
+    /// Renew the Jacobian when an update shrinks by less than this factor against the one
+    /// before (‖dx_k‖ > max_rate·‖dx_{k−1}‖). `0` renews it at every iteration: full Newton.
+    pub max_rate: f64,
 }
 
 /// How a Newton iteration ended.
@@ -26,13 +38,17 @@ pub struct Convergence {
 pub enum NewtonOutcome<E> {
     /// The update fell below the tolerance.
     Converged {
-        /// Iterations taken (directions computed).
+        /// Iterations taken (updates computed).
         iterations: usize,
+        /// Jacobians formed and factored.
+        linearisations: usize,
     },
-    /// The update grew without bound or became non-finite.
+    /// The update grew without bound or became non-finite with a fresh Jacobian.
     Diverged {
         /// Iterations taken.
         iterations: usize,
+        /// Jacobians formed and factored.
+        linearisations: usize,
         /// The last scaled update norm.
         update: f64,
     },
@@ -40,13 +56,17 @@ pub enum NewtonOutcome<E> {
     MaxIterations {
         /// Iterations taken.
         iterations: usize,
+        /// Jacobians formed and factored.
+        linearisations: usize,
         /// The last scaled update norm.
         update: f64,
     },
-    /// The system could not produce a direction.
+    /// The system could not produce a residual or a factorisation.
     Failed {
         /// Iterations completed before the failure.
         iterations: usize,
+        /// Jacobians formed and factored.
+        linearisations: usize,
         /// The system's reason.
         error: E,
     },
@@ -56,10 +76,20 @@ impl<E> NewtonOutcome<E> {
     /// Iterations taken, whatever the outcome.
     pub fn iterations(&self) -> usize {
         match *self {
-            NewtonOutcome::Converged { iterations }
+            NewtonOutcome::Converged { iterations, .. }
             | NewtonOutcome::Diverged { iterations, .. }
             | NewtonOutcome::MaxIterations { iterations, .. }
             | NewtonOutcome::Failed { iterations, .. } => iterations,
+        }
+    }
+
+    /// Jacobians formed, whatever the outcome.
+    pub fn linearisations(&self) -> usize {
+        match *self {
+            NewtonOutcome::Converged { linearisations, .. }
+            | NewtonOutcome::Diverged { linearisations, .. }
+            | NewtonOutcome::MaxIterations { linearisations, .. }
+            | NewtonOutcome::Failed { linearisations, .. } => linearisations,
         }
     }
 }
@@ -82,25 +112,68 @@ pub fn scaled_norm(x: &[f64], dx: &[f64]) -> f64 {
 }
 
 /// Newton's method from the initial guess in `x`, which holds the last iterate on return.
-/// `dx` is work space of the same length.
+/// `dx` is work space of the same length. With `reuse` the system's current factorisation
+/// (from an earlier solve) is tried first; it is renewed at the current iterate as soon as
+/// an update with it grows or contracts by less than `max_rate`.
 pub fn solve<S: NewtonSystem>(
     system: &mut S,
     x: &mut [f64],
     dx: &mut [f64],
     convergence: &Convergence,
+    reuse: bool,
 ) -> NewtonOutcome<S::Error> {
+    let mut linearisations = 0;
+    // Whether the factorisation in use was formed during this solve.
+    let mut fresh = !reuse;
+    if fresh {
+        if let Err(error) = system.linearise(x) {
+            return NewtonOutcome::Failed {
+                iterations: 0,
+                linearisations,
+                error,
+            };
+        }
+        linearisations += 1;
+    }
+    // f64::MAX, not ∞: max_rate·previous must be 0 for full Newton, not NaN.
+    let mut previous = f64::MAX;
     let mut update = f64::INFINITY;
-    for iteration in 1..=convergence.max_iterations {
-        if let Err(error) = system.direction(x, dx) {
+    let mut iteration = 0;
+    while iteration < convergence.max_iterations {
+        iteration += 1;
+        let direction = system.residual(x, dx).and_then(|()| {
+            dx.iter_mut().for_each(|d| *d = -*d);
+            system.solve(dx)
+        });
+        if let Err(error) = direction {
             return NewtonOutcome::Failed {
                 iterations: iteration - 1,
+                linearisations,
                 error,
             };
         }
         update = scaled_norm(x, dx);
-        if !update.is_finite() || update > DIVERGENCE {
+        let wild = !update.is_finite() || update > DIVERGENCE;
+        let slow = update > convergence.max_rate * previous && update > convergence.tolerance;
+        if !fresh && (wild || slow) {
+            // The carried-over Jacobian does not serve: renew it at this iterate and compute
+            // the update again (the rejected one is not applied).
+            if let Err(error) = system.linearise(x) {
+                return NewtonOutcome::Failed {
+                    iterations: iteration,
+                    linearisations,
+                    error,
+                };
+            }
+            linearisations += 1;
+            fresh = true;
+            previous = f64::MAX;
+            continue;
+        }
+        if wild {
             return NewtonOutcome::Diverged {
                 iterations: iteration,
+                linearisations,
                 update,
             };
         }
@@ -110,11 +183,26 @@ pub fn solve<S: NewtonSystem>(
         if update <= convergence.tolerance {
             return NewtonOutcome::Converged {
                 iterations: iteration,
+                linearisations,
             };
         }
+        if slow {
+            // Contracting too slowly even with a Jacobian of this solve (always, for full
+            // Newton): renew it at the new iterate.
+            if let Err(error) = system.linearise(x) {
+                return NewtonOutcome::Failed {
+                    iterations: iteration,
+                    linearisations,
+                    error,
+                };
+            }
+            linearisations += 1;
+        }
+        previous = update;
     }
     NewtonOutcome::MaxIterations {
-        iterations: convergence.max_iterations,
+        iterations: iteration,
+        linearisations,
         update,
     }
 }
@@ -124,60 +212,113 @@ mod tests {
     use super::*;
 
     /// F(x, y) = (x² + y² − 4, x − y): roots ±(√2, √2).
-    struct Circle;
+    #[derive(Default)]
+    struct Circle {
+        /// The linearisation point.
+        at: [f64; 2],
+    }
 
     impl NewtonSystem for Circle {
         type Error = &'static str;
-        fn direction(&mut self, x: &[f64], dx: &mut [f64]) -> Result<(), Self::Error> {
-            let (f0, f1) = (x[0] * x[0] + x[1] * x[1] - 4.0, x[0] - x[1]);
-            let (a, b, c, d) = (2.0 * x[0], 2.0 * x[1], 1.0, -1.0);
-            let det = a * d - b * c;
-            if det == 0.0 {
+        fn residual(&mut self, x: &[f64], r: &mut [f64]) -> Result<(), Self::Error> {
+            r[0] = x[0] * x[0] + x[1] * x[1] - 4.0;
+            r[1] = x[0] - x[1];
+            Ok(())
+        }
+        fn linearise(&mut self, x: &[f64]) -> Result<(), Self::Error> {
+            if x[0] + x[1] == 0.0 {
                 return Err("singular");
             }
-            dx[0] = -(d * f0 - b * f1) / det;
-            dx[1] = -(-c * f0 + a * f1) / det;
+            self.at = [x[0], x[1]];
+            Ok(())
+        }
+        fn solve(&mut self, rhs: &mut [f64]) -> Result<(), Self::Error> {
+            let (a, b, c, d) = (2.0 * self.at[0], 2.0 * self.at[1], 1.0, -1.0);
+            let det = a * d - b * c;
+            let (r0, r1) = (rhs[0], rhs[1]);
+            rhs[0] = (d * r0 - b * r1) / det;
+            rhs[1] = (-c * r0 + a * r1) / det;
             Ok(())
         }
     }
 
+    fn full_newton(tolerance: f64, max_iterations: usize) -> Convergence {
+        Convergence {
+            tolerance,
+            max_iterations,
+            max_rate: 0.0,
+        }
+    }
+
     #[test]
-    fn converges_quadratically_to_the_analytic_root() {
+    fn full_newton_converges_quadratically_to_the_analytic_root() {
         let mut x = [3.0, 1.0];
         let mut dx = [0.0; 2];
         let outcome = solve(
-            &mut Circle,
+            &mut Circle::default(),
             &mut x,
             &mut dx,
-            &Convergence {
-                tolerance: 1e-12,
-                max_iterations: 20,
-            },
+            &full_newton(1e-12, 20),
+            false,
         );
         let root = 2f64.sqrt();
         assert!((x[0] - root).abs() < 1e-14 && (x[1] - root).abs() < 1e-14);
-        // Quadratic convergence from this start takes 6 iterations; a regression shows here.
-        assert_eq!(outcome, NewtonOutcome::Converged { iterations: 6 });
+        // Quadratic convergence from this start takes 6 iterations (computed by hand); a
+        // regression shows here.
+        assert_eq!(outcome.iterations(), 6);
+        assert!(matches!(outcome, NewtonOutcome::Converged { .. }));
+    }
+
+    #[test]
+    fn a_carried_over_jacobian_is_kept_while_it_contracts_and_renewed_when_not() {
+        let root = 2f64.sqrt();
+        let conv = Convergence {
+            tolerance: 1e-12,
+            max_iterations: 40,
+            max_rate: 0.3,
+        };
+        // A Jacobian from near the root serves a start near the root: no renewal.
+        let mut system = Circle::default();
+        system.linearise(&[1.4, 1.4]).unwrap();
+        let mut x = [1.42, 1.41];
+        let mut dx = [0.0; 2];
+        let outcome = solve(&mut system, &mut x, &mut dx, &conv, true);
+        assert!(
+            matches!(
+                outcome,
+                NewtonOutcome::Converged {
+                    linearisations: 0,
+                    ..
+                }
+            ),
+            "{outcome:?}"
+        );
+        assert!((x[0] - root).abs() < 1e-11);
+        // A Jacobian from far away contracts too slowly: it is renewed, and the root is found.
+        system.linearise(&[10.0, 0.5]).unwrap();
+        let mut x = [3.0, 1.0];
+        let outcome = solve(&mut system, &mut x, &mut dx, &conv, true);
+        assert!(outcome.linearisations() >= 1, "{outcome:?}");
+        assert!(matches!(outcome, NewtonOutcome::Converged { .. }));
+        assert!((x[0] - root).abs() < 1e-11);
     }
 
     #[test]
     fn reports_failure_and_iteration_bound() {
-        let mut x = [0.0, 0.0];
+        let mut x = [1.0, -1.0];
         let mut dx = [0.0; 2];
-        let conv = Convergence {
-            tolerance: 1e-12,
-            max_iterations: 2,
-        };
+        let conv = full_newton(1e-12, 2);
         assert_eq!(
-            solve(&mut Circle, &mut x, &mut dx, &conv),
+            solve(&mut Circle::default(), &mut x, &mut dx, &conv, false),
             NewtonOutcome::Failed {
                 iterations: 0,
+                linearisations: 0,
                 error: "singular"
             }
         );
         let mut x = [30.0, 1.0];
         assert!(matches!(
-            solve(&mut Circle, &mut x, &mut dx, &conv),
+            solve(&mut Circle::default(), &mut x, &mut dx, &conv, false),
             NewtonOutcome::MaxIterations { iterations: 2, .. }
         ));
     }
