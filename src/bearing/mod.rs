@@ -166,15 +166,15 @@ pub struct Bearing {
     steps: u64,
     contact_changes: u64,
     last: StepReport,
-    /// The state before the last step, for the predictor.
-    history: Option<History>,
+    /// The states before the last step, most recent first (at most two), for the predictor.
+    history: Vec<History>,
     /// What the factorisation in `work` was formed from, if one is there to carry over.
     linearisation: Option<step::Linearisation>,
     /// Scratch space of the solver; its factors are described by `linearisation`.
     work: step::Workspace,
 }
 
-/// The state one step back and the length of that step.
+/// A state some steps back and the length of the step that followed it.
 #[derive(Debug, Clone, PartialEq)]
 struct History {
     state: Vec<f64>,
@@ -215,7 +215,7 @@ impl Bearing {
             steps: 0,
             contact_changes: 0,
             last: StepReport::default(),
-            history: None,
+            history: Vec::new(),
             linearisation: None,
             work,
             state,

@@ -273,8 +273,8 @@ impl Bearing {
         w.vector(&self.state);
         // The predictor's history and the point the carried-over Jacobian was formed at:
         // the next step depends on both.
-        w.flag(self.history.is_some());
-        if let Some(history) = &self.history {
+        w.u64(self.history.len() as u64);
+        for history in &self.history {
             w.f64(history.dt);
             w.vector(&history.state);
         }
@@ -343,15 +343,22 @@ impl Bearing {
         let (shells, n) = (bearing.shells(), bearing.state.len());
         bearing.modes = r.modes(shells)?;
         bearing.state = r.vector(n)?;
-        bearing.history = if r.flag()? {
+        let kept = r.usize()?;
+        if kept > 2 {
+            return Err(StateError::Mismatch(format!("{kept} predictor states")));
+        }
+        for _ in 0..kept {
             let dt = r.f64()?;
-            Some(History {
+            if !(dt.is_finite() && dt > 0.0) {
+                return Err(StateError::Mismatch(
+                    "non-positive step in the history".into(),
+                ));
+            }
+            bearing.history.push(History {
                 dt,
                 state: r.vector(n)?,
-            })
-        } else {
-            None
-        };
+            });
+        }
         bearing.linearisation = if r.flag()? {
             let inputs = StepInputs {
                 dt: r.f64()?,

@@ -121,6 +121,9 @@ enum SolveError {
     Linear(BorderedError),
 }
 
+/// States kept for the predictor besides the current one.
+const PREDICTOR_STATES: usize = 2;
+
 /// True for v ≤ 0 and for NaN.
 fn not_positive(v: f64) -> bool {
     v.is_nan() || v <= 0.0
@@ -264,19 +267,49 @@ impl Bearing {
         }
     }
 
-    /// The first iterate of a step: the last state extrapolated linearly from the one
-    /// before, unless that makes p or h non-positive somewhere.
+    /// The first iterate of a step: the last states extrapolated to the new time by the
+    /// polynomial through them (quadratic once three are known), unless the state has come
+    /// to rest (it moved by less than 100 Newton tolerances in the last step) or the
+    /// extrapolation makes p or h non-positive somewhere; then the last state itself.
     fn predict(&self, dt: f64, out: &mut Vec<f64>) {
         out.clear();
         out.extend_from_slice(&self.state);
-        if let Some(history) = &self.history {
-            let ratio = dt / history.dt;
-            for (x, (now, before)) in out.iter_mut().zip(self.state.iter().zip(&history.state)) {
-                *x = now + ratio * (now - before);
+        // At rest the last step moved the state by no more than round-off: extrapolating
+        // would only amplify the noise (by up to 7 for the quadratic).
+        if let Some(last) = self.history.first() {
+            let moved = crate::numerics::newton::scaled_norm(&self.state, &last.state);
+            let noise = 100.0 * self.disc.params.solver.newton_tolerance;
+            if moved.is_nan() || (moved * dt / last.dt) < noise {
+                return;
             }
-            if unphysical(&self.disc, out).is_some() {
-                out.copy_from_slice(&self.state);
+        }
+        // Lagrange weights at τ = dt for the nodes 0, −h₁, −(h₁+h₂).
+        let weights = match self.history.as_slice() {
+            [] => return,
+            [one] => {
+                let r = dt / one.dt;
+                [1.0 + r, -r, 0.0]
             }
+            [one, two, ..] => {
+                let (h1, h2) = (one.dt, two.dt);
+                let (t1, t2) = (-h1, -(h1 + h2));
+                [
+                    (dt - t1) * (dt - t2) / (t1 * t2),
+                    dt * (dt - t2) / (t1 * (t1 - t2)),
+                    dt * (dt - t1) / (t2 * (t2 - t1)),
+                ]
+            }
+        };
+        let older = self.history.get(1).map(|h| h.state.as_slice());
+        for (k, x) in out.iter_mut().enumerate() {
+            let mut value = weights[0] * self.state[k] + weights[1] * self.history[0].state[k];
+            if let Some(older) = older {
+                value += weights[2] * older[k];
+            }
+            *x = value;
+        }
+        if unphysical(&self.disc, out).is_some() {
+            out.copy_from_slice(&self.state);
         }
     }
 
@@ -361,14 +394,18 @@ impl Bearing {
             if !switch_infeasible(&self.disc, &trial, controls.contact_tolerance, &mut modes) {
                 let changes = modes.changes_from(&self.modes);
                 let previous = std::mem::replace(&mut self.state, trial);
-                work.trial = match self.history.take() {
-                    Some(history) => history.state,
-                    None => Vec::with_capacity(previous.len()),
+                work.trial = if self.history.len() == PREDICTOR_STATES {
+                    self.history.pop().map(|h| h.state).unwrap_or_default()
+                } else {
+                    Vec::with_capacity(previous.len())
                 };
-                self.history = Some(super::History {
-                    state: previous,
-                    dt,
-                });
+                self.history.insert(
+                    0,
+                    super::History {
+                        state: previous,
+                        dt,
+                    },
+                );
                 self.modes = modes;
                 self.time += dt;
                 self.steps += 1;

@@ -145,6 +145,13 @@ pub struct BandLu {
     factors: BandMatrix,
     /// pivots[k]: the row interchanged with row k at step k.
     pivots: Vec<usize>,
+    /// How far the nonzeros of column k of L reach below the diagonal, and of U above it:
+    /// the substitutions skip the zeros the band leaves (U's band is kl + ku wide only
+    /// where rows were interchanged).
+    below: Vec<usize>,
+    above: Vec<usize>,
+    /// 1/u_kk: the back substitution multiplies rather than divides on its critical path.
+    inverse_diagonal: Vec<f64>,
 }
 
 impl BandLu {
@@ -153,6 +160,9 @@ impl BandLu {
         let mut lu = BandLu {
             factors: a.clone(),
             pivots: vec![0; a.n],
+            below: vec![0; a.n],
+            above: vec![0; a.n],
+            inverse_diagonal: vec![0.0; a.n],
         };
         lu.eliminate()?;
         Ok(lu)
@@ -230,6 +240,15 @@ impl BandLu {
                 }
             }
         }
+        // The reach of the nonzeros of each column of L and U.
+        for k in 0..n {
+            let col = k * ld + kv;
+            let km = kl.min(n - 1 - k);
+            self.below[k] = (1..=km).rev().find(|&r| data[col + r] != 0.0).unwrap_or(0);
+            let top = kv.min(k);
+            self.above[k] = (1..=top).rev().find(|&r| data[col - r] != 0.0).unwrap_or(0);
+            self.inverse_diagonal[k] = 1.0 / data[col];
+        }
         Ok(())
     }
 
@@ -250,24 +269,77 @@ impl BandLu {
             if p != k {
                 b.swap(k, p);
             }
-            let bk = b[k];
-            if bk != 0.0 {
-                let km = kl.min(n - 1 - k);
+            let (bk, m) = (b[k], self.below[k]);
+            if bk != 0.0 && m > 0 {
                 let col = k * ld + kv;
-                for r in 1..=km {
-                    b[k + r] -= data[col + r] * bk;
+                for (bi, &l) in b[k + 1..=k + m].iter_mut().zip(&data[col + 1..=col + m]) {
+                    *bi -= l * bk;
                 }
             }
         }
-        // Backward: U, stored with upper bandwidth kl + ku.
+        // Backward: U, stored with upper bandwidth kl + ku, by columns.
         for k in (0..n).rev() {
             let col = k * ld + kv;
-            b[k] /= data[col];
-            let bk = b[k];
-            if bk != 0.0 {
-                let top = k.saturating_sub(kv);
-                for i in top..k {
-                    b[i] -= data[col - (k - i)] * bk;
+            let bk = b[k] * self.inverse_diagonal[k];
+            b[k] = bk;
+            let m = self.above[k];
+            if bk != 0.0 && m > 0 {
+                for (bi, &u) in b[k - m..k].iter_mut().zip(&data[col - m..col]) {
+                    *bi -= u * bk;
+                }
+            }
+        }
+    }
+
+    /// Solves A_i x_i = b_i for several factorisations of one order n at once, b the
+    /// concatenation of the b_i. The substitutions of the blocks are interleaved row by row,
+    /// so that the processor overlaps their dependency chains (a single substitution waits
+    /// on each row before the next); the arithmetic is that of [`BandLu::solve`].
+    pub fn solve_blocks(factors: &[BandLu], b: &mut [f64]) {
+        let Some(first) = factors.first() else {
+            return;
+        };
+        let n = first.factors.n;
+        assert!(
+            factors
+                .iter()
+                .all(|f| f.factors.n == n && f.factors.ld == first.factors.ld),
+            "blocks of different shapes"
+        );
+        assert_eq!(
+            b.len(),
+            n * factors.len(),
+            "right-hand side has the wrong length"
+        );
+        let kv = first.factors.kl + first.factors.ku;
+        let ld = first.factors.ld;
+        for k in 0..n {
+            for (lu, b) in factors.iter().zip(b.chunks_exact_mut(n)) {
+                let p = lu.pivots[k];
+                if p != k {
+                    b.swap(k, p);
+                }
+                let (bk, m) = (b[k], lu.below[k]);
+                if bk != 0.0 && m > 0 {
+                    let col = k * ld + kv;
+                    let l = &lu.factors.data[col + 1..=col + m];
+                    for (bi, &li) in b[k + 1..=k + m].iter_mut().zip(l) {
+                        *bi -= li * bk;
+                    }
+                }
+            }
+        }
+        for k in (0..n).rev() {
+            for (lu, b) in factors.iter().zip(b.chunks_exact_mut(n)) {
+                let col = k * ld + kv;
+                let bk = b[k] * lu.inverse_diagonal[k];
+                b[k] = bk;
+                let m = lu.above[k];
+                if bk != 0.0 && m > 0 {
+                    let u = &lu.factors.data[col - m..col];
+                    for (bi, &ui) in b[k - m..k].iter_mut().zip(u) {
+                        *bi -= ui * bk;
+                    }
                 }
             }
         }
@@ -369,6 +441,21 @@ mod tests {
             for i in 0..50 {
                 assert!((x[i] - reference[i]).abs() < 1e-10 * reference.amax().max(1.0));
             }
+        }
+    }
+
+    #[test]
+    fn interleaved_block_solves_match_one_at_a_time() {
+        let mut seed = 99;
+        let blocks: Vec<BandMatrix> = (0..3).map(|_| random_band(40, 5, 3, &mut seed).0).collect();
+        let factors: Vec<BandLu> = blocks.iter().map(|b| BandLu::factor(b).unwrap()).collect();
+        let rhs: Vec<f64> = (0..120).map(|_| lcg(&mut seed)).collect();
+        let mut together = rhs.clone();
+        BandLu::solve_blocks(&factors, &mut together);
+        for (i, lu) in factors.iter().enumerate() {
+            let mut alone = rhs[40 * i..40 * (i + 1)].to_vec();
+            lu.solve(&mut alone);
+            assert_eq!(&together[40 * i..40 * (i + 1)], &alone[..]);
         }
     }
 

@@ -40,6 +40,26 @@ pub struct BorderRow {
     pub entries: Vec<(usize, f64)>,
 }
 
+impl BorderRow {
+    /// Σ value·x[index] over the entries, in four interleaved partial sums (a single running
+    /// sum would wait on every addition).
+    #[inline]
+    pub fn dot(&self, x: &[f64]) -> f64 {
+        let mut sums = [0.0; 4];
+        let chunks = self.entries.chunks_exact(4);
+        let rest = chunks.remainder();
+        for chunk in chunks {
+            for (sum, &(k, v)) in sums.iter_mut().zip(chunk) {
+                *sum += v * x[k];
+            }
+        }
+        for (sum, &(k, v)) in sums.iter_mut().zip(rest) {
+            *sum += v * x[k];
+        }
+        (sums[0] + sums[1]) + (sums[2] + sums[3])
+    }
+}
+
 /// One diagonal block with its couplings to the border.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Block {
@@ -128,6 +148,8 @@ pub struct BorderedSystem {
     schur: DMatrix<f64>,
     schur_lu: Option<LU<f64, Dyn, Dyn>>,
     reduced: DVector<f64>,
+    /// All blocks have one order and bandwidth: their substitutions can be interleaved.
+    equal_blocks: bool,
     /// Time spent, accumulated while `Some`.
     pub profile: Option<BorderedProfile>,
 }
@@ -162,6 +184,7 @@ impl BorderedSystem {
             schur: DMatrix::zeros(border, border),
             schur_lu: None,
             reduced: DVector::zeros(border),
+            equal_blocks: block_orders.windows(2).all(|w| w[0] == w[1]),
             profile: None,
         }
     }
@@ -201,7 +224,7 @@ impl BorderedSystem {
             lap.add(&mut profile.band_solve);
             for border_row in &block.border_rows {
                 for (w, coupling) in solved.iter().zip(&block.couplings) {
-                    let dot: f64 = border_row.entries.iter().map(|&(k, v)| v * w[k]).sum();
+                    let dot = border_row.dot(w);
                     for &column in &coupling.columns {
                         self.schur[(border_row.row, column)] -= dot;
                     }
@@ -241,13 +264,22 @@ impl BorderedSystem {
         // Step 1 and the right-hand side of step 3: z = A⁻¹c, d − P z.
         let reduced = &mut self.reduced;
         reduced.as_mut_slice().copy_from_slice(d);
+        if self.equal_blocks {
+            BandLu::solve_blocks(&self.factors, c);
+        } else {
+            let mut offset = 0;
+            for (lu, block) in self.factors.iter().zip(&self.blocks) {
+                let n = block.matrix.order();
+                lu.solve(&mut c[offset..offset + n]);
+                offset += n;
+            }
+        }
         let mut offset = 0;
-        for (index, block) in self.blocks.iter().enumerate() {
+        for block in &self.blocks {
             let n = block.matrix.order();
-            let z = &mut c[offset..offset + n];
-            self.factors[index].solve(z);
+            let z = &c[offset..offset + n];
             for border_row in &block.border_rows {
-                let dot: f64 = border_row.entries.iter().map(|&(k, v)| v * z[k]).sum();
+                let dot = border_row.dot(z);
                 reduced[border_row.row] -= dot;
             }
             offset += n;

@@ -97,6 +97,12 @@ impl<E> NewtonOutcome<E> {
 /// An update this large (scaled) means the iteration has left the basin of the root.
 const DIVERGENCE: f64 = 1e8;
 
+/// An update that no longer halves is taken for round-off once it is below this many
+/// tolerances, with a Jacobian formed in this solve...
+const FRESH_FLOOR: f64 = 1e3;
+/// ... and with one carried over.
+const CARRIED_FLOOR: f64 = 10.0;
+
 /// The scaled update norm max_i |dx_i| / max(1, |x_i|).
 pub fn scaled_norm(x: &[f64], dx: &[f64]) -> f64 {
     x.iter()
@@ -115,6 +121,10 @@ pub fn scaled_norm(x: &[f64], dx: &[f64]) -> f64 {
 /// `dx` is work space of the same length. With `reuse` the system's current factorisation
 /// (from an earlier solve) is tried first; it is renewed at the current iterate as soon as
 /// an update with it grows or contracts by less than `max_rate`.
+///
+/// Converged means the scaled update fell below the tolerance, or stopped halving once
+/// within 10 (carried-over Jacobian) or 1000 (fresh Jacobian) tolerances of it: the round-off
+/// floor of the residual, which fine meshes raise above 1e-10 (2e-10 at J = 320).
 pub fn solve<S: NewtonSystem>(
     system: &mut S,
     x: &mut [f64],
@@ -154,7 +164,26 @@ pub fn solve<S: NewtonSystem>(
         }
         update = scaled_norm(x, dx);
         let wild = !update.is_finite() || update > DIVERGENCE;
-        let slow = update > convergence.max_rate * previous && update > convergence.tolerance;
+        // Contracting too slowly: worth a new Jacobian only above the round-off band of a
+        // carried-over one (below it, slow contraction is noise).
+        let slow = update > convergence.max_rate * previous
+            && update > convergence.tolerance
+            && (fresh || update > CARRIED_FLOOR * convergence.tolerance);
+        // No longer halving, and within reach of the tolerance: the iteration has hit the
+        // round-off floor of the residual (it grows with J: the beam rows sum terms of size
+        // r/Δx³ that cancel). A carried-over Jacobian is given a smaller band than a fresh
+        // one, whose Newton steps would contract quadratically if they could.
+        let stagnant = update > 0.5 * previous;
+        let floor = if fresh { FRESH_FLOOR } else { CARRIED_FLOOR } * convergence.tolerance;
+        if stagnant && update <= floor {
+            for (xi, di) in x.iter_mut().zip(dx.iter()) {
+                *xi += di;
+            }
+            return NewtonOutcome::Converged {
+                iterations: iteration,
+                linearisations,
+            };
+        }
         if !fresh && (wild || slow) {
             // The carried-over Jacobian does not serve: renew it at this iterate and compute
             // the update again (the rejected one is not applied).
@@ -180,7 +209,18 @@ pub fn solve<S: NewtonSystem>(
         for (xi, di) in x.iter_mut().zip(dx.iter()) {
             *xi += di;
         }
-        if update <= convergence.tolerance {
+        // The error left after this update, estimated from the contraction rate: for a
+        // linearly converging iteration with rate ρ it is about ρ/(1−ρ)·‖dx‖. Trusted only
+        // close to the tolerance: a first update that lands on a round-off floor would
+        // look like a very fast contraction.
+        let rate = update / previous;
+        let left =
+            if previous < f64::MAX && rate < 1.0 && update <= FRESH_FLOOR * convergence.tolerance {
+                update * (rate / (1.0 - rate)).min(1.0)
+            } else {
+                update
+            };
+        if left <= convergence.tolerance {
             return NewtonOutcome::Converged {
                 iterations: iteration,
                 linearisations,
@@ -301,6 +341,69 @@ mod tests {
         assert!(outcome.linearisations() >= 1, "{outcome:?}");
         assert!(matches!(outcome, NewtonOutcome::Converged { .. }));
         assert!((x[0] - root).abs() < 1e-11);
+    }
+
+    /// F(x) = x − 1 + ε·noise: an exact Jacobian, a residual with a round-off floor of ε.
+    struct Noisy {
+        noise: f64,
+        seed: u64,
+    }
+
+    impl NewtonSystem for Noisy {
+        type Error = ();
+        fn residual(&mut self, x: &[f64], r: &mut [f64]) -> Result<(), ()> {
+            self.seed = self
+                .seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let unit = (self.seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+            r[0] = x[0] - 1.0 + self.noise * unit;
+            Ok(())
+        }
+        fn linearise(&mut self, _: &[f64]) -> Result<(), ()> {
+            Ok(())
+        }
+        fn solve(&mut self, _: &mut [f64]) -> Result<(), ()> {
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn a_round_off_floor_within_a_thousand_tolerances_counts_as_converged() {
+        let conv = full_newton(1e-12, 30);
+        let (mut x, mut dx) = ([5.0], [0.0]);
+        // Floor 1e-10 (updates of ~5e-11): below 1000 tolerances, accepted.
+        let outcome = solve(
+            &mut Noisy {
+                noise: 1e-10,
+                seed: 1,
+            },
+            &mut x,
+            &mut dx,
+            &conv,
+            false,
+        );
+        assert!(
+            matches!(outcome, NewtonOutcome::Converged { .. }),
+            "{outcome:?}"
+        );
+        assert!((x[0] - 1.0).abs() < 1e-10);
+        // Floor 1e-7: far above, so the iteration is not taken for converged.
+        let mut x = [5.0];
+        let outcome = solve(
+            &mut Noisy {
+                noise: 1e-7,
+                seed: 1,
+            },
+            &mut x,
+            &mut dx,
+            &conv,
+            false,
+        );
+        assert!(
+            matches!(outcome, NewtonOutcome::MaxIterations { .. }),
+            "{outcome:?}"
+        );
     }
 
     #[test]
