@@ -5,6 +5,7 @@ pub mod geometry;
 pub mod layout;
 pub mod mesh;
 pub mod parameters;
+pub mod scales;
 
 pub use geometry::Geometry;
 pub use layout::{Layout, NodeVar, ShaftVar, ShellVar};

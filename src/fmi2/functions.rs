@@ -1,0 +1,957 @@
+//! The 34 functions of the FMI 2.0 Co-Simulation interface, exported from the cdylib under
+//! their standard names (FMI 2.0.4 §2.1 common functions, §4.2 Co-Simulation functions).
+//!
+//! Each body is one call of [`with_instance`] with the states it may be called in (the
+//! standard's state machine, FMI 2.0.4 §4.2.4), pointer checks through the helpers of
+//! [`super::ffi`], and the work in [`Instance`]. Who owns what:
+//! - the `fmi2Component` returned by [`fmi2Instantiate`] is owned by the host until it passes
+//!   it to [`fmi2FreeInstance`];
+//! - an `fmi2FMUstate` from [`fmi2GetFMUstate`] or [`fmi2DeSerializeFMUstate`] belongs to the
+//!   instance that made it: it is valid with that instance only, until [`fmi2FreeFMUstate`] or
+//!   the instance is freed (states are moved between instances by serializing them);
+//! - strings returned (types platform, version) are static.
+
+#![allow(non_snake_case)]
+
+use std::ffi::c_char;
+
+use super::bundle::BundleSize;
+use super::ffi::{array, array_mut, boundary, out, string, with_instance};
+use super::instance::{Category, Failure, Instance, Outcome, mask};
+use super::model_description::guid;
+use super::state::{FmuState, deserialize, serialize};
+use super::types::*;
+use super::variables::{LOG_CATEGORIES, Scalar, VarType, VariableTable};
+
+fn ok() -> Outcome {
+    Ok(fmi2Status::fmi2OK)
+}
+
+/// `fmi2GetTypesPlatform` (§2.1.4): "default".
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    TYPES_PLATFORM.as_ptr().cast()
+}
+
+/// `fmi2GetVersion` (§2.1.4): "2.0".
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    FMI_VERSION.as_ptr().cast()
+}
+
+/// `fmi2SetDebugLogging` (§2.1.5): switches log categories on or off (see
+/// [`Instance::set_debug_logging`]).
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `categories` null or `nCategories` valid strings.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2SetDebugLogging", mask::ANY, |inst| {
+            let pointers = array(categories, nCategories, "categories")?;
+            let mut names = Vec::with_capacity(pointers.len());
+            for (i, &p) in pointers.iter().enumerate() {
+                names.push(string(p, &format!("categories[{i}]"))?);
+            }
+            inst.set_debug_logging(loggingOn != FMI2_FALSE, &names)
+        })
+    }
+}
+
+/// Logs straight through the callbacks, for fmi2Instantiate before there is an instance.
+fn log_without_instance(functions: &fmi2CallbackFunctions, name: &str, message: &str) {
+    if let Some(logger) = functions.logger {
+        let text = std::ffi::CString::new(super::instance::escape_for_printf(&format!(
+            "fmi2Instantiate: {message}"
+        )))
+        .unwrap_or_default();
+        let name = std::ffi::CString::new(name.replace('\0', "")).unwrap_or_default();
+        let category =
+            std::ffi::CString::new(LOG_CATEGORIES[Category::Error as usize].0).expect("no NUL");
+        // SAFETY: the host's logger with valid strings and a format without conversions.
+        unsafe {
+            logger(
+                functions.component_environment,
+                name.as_ptr(),
+                fmi2Status::fmi2Error,
+                category.as_ptr(),
+                text.as_ptr(),
+            )
+        };
+    }
+}
+
+/// `fmi2Instantiate` (§2.1.5): a new instance, or null (with a logged reason) if the type is
+/// not Co-Simulation, an argument is missing, the resources cannot be read, or `fmuGUID` is
+/// not the GUID of the bundle the resources describe (N and K from
+/// `resources/shell_bearing.cfg`, the defaults 4 and 21 without one).
+///
+/// # Safety
+/// Strings null or NUL-terminated; `functions` null or a valid callback struct (copied).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    let _ = visible;
+    boundary(std::ptr::null_mut(), || {
+        if functions.is_null() || (functions as usize) % align_of::<fmi2CallbackFunctions>() != 0 {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: non-null and aligned; valid by contract. Copied: the host's struct need
+        // not outlive this call.
+        let functions = unsafe { *functions };
+        let fail = |name: &str, message: &str| {
+            log_without_instance(&functions, name, message);
+            std::ptr::null_mut()
+        };
+        // SAFETY (all three): NUL-terminated by contract when non-null.
+        let name = match unsafe { string(instanceName, "instanceName") } {
+            Ok(n) => n,
+            Err(e) => return fail("", &e.message),
+        };
+        if fmuType != FMI2_CO_SIMULATION {
+            return fail(
+                name,
+                &format!(
+                    "fmuType = {fmuType} is not supported: this FMU provides Co-Simulation \
+                     (fmi2CoSimulation = {FMI2_CO_SIMULATION}) only"
+                ),
+            );
+        }
+        let given_guid = match unsafe { string(fmuGUID, "fmuGUID") } {
+            Ok(g) => g,
+            Err(e) => return fail(name, &e.message),
+        };
+        let location = if fmuResourceLocation.is_null() {
+            None
+        } else {
+            match unsafe { string(fmuResourceLocation, "fmuResourceLocation") } {
+                Ok(l) => Some(l),
+                Err(e) => return fail(name, &e.message),
+            }
+        };
+        let (size, source) = match BundleSize::from_resource_location(location) {
+            Ok(Some(size)) => (size, "resources/shell_bearing.cfg"),
+            Ok(None) => (
+                BundleSize::default(),
+                "the defaults (no resources/shell_bearing.cfg)",
+            ),
+            Err(e) => return fail(name, &e),
+        };
+        let table = VariableTable::new(size.shells, size.stations);
+        let expected = guid(&table);
+        if given_guid != expected {
+            return fail(
+                name,
+                &format!(
+                    "fmuGUID {given_guid} is not the GUID {expected} of this FMU with {} shells \
+                     and {} stations (from {source}): the modelDescription.xml does not \
+                     belong to this binary and its resources",
+                    size.shells, size.stations
+                ),
+            );
+        }
+        let instance = Box::new(Instance::new(
+            name,
+            functions,
+            loggingOn != FMI2_FALSE,
+            table,
+            expected,
+        ));
+        instance.log(
+            fmi2Status::fmi2OK,
+            Category::Calls,
+            &format!(
+                "fmi2Instantiate: {} shells, {} stations (from {source})",
+                size.shells, size.stations
+            ),
+        );
+        Box::into_raw(instance).cast()
+    })
+}
+
+/// `fmi2FreeInstance` (§2.1.5): frees the instance and every FMU state it still owns.
+/// A null `c` is ignored.
+///
+/// # Safety
+/// `c` null or from fmi2Instantiate, not used again afterwards.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    boundary((), || {
+        // SAFETY: forwarded contract.
+        let Some(instance) = (unsafe { super::ffi::instance_of(c) }) else {
+            return;
+        };
+        instance.log(fmi2Status::fmi2OK, Category::Calls, "fmi2FreeInstance");
+        for address in instance.states.drain() {
+            // SAFETY: every address in `states` came from Box::into_raw of an FmuState and
+            // was removed from the set when freed.
+            drop(unsafe { Box::from_raw(address as *mut FmuState) });
+        }
+        instance.magic = 0;
+        // SAFETY: made by Box::into_raw in fmi2Instantiate.
+        drop(unsafe { Box::from_raw(c as *mut Instance) });
+    })
+}
+
+/// `fmi2SetupExperiment` (§2.1.6): start time and, optionally, stop time. The tolerance is
+/// ignored (see `newton_tolerance`).
+///
+/// # Safety
+/// `c` from fmi2Instantiate.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
+    let _ = (toleranceDefined, tolerance);
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2SetupExperiment", mask::INSTANTIATED, |inst| {
+            inst.setup_experiment(
+                startTime,
+                (stopTimeDefined != FMI2_FALSE).then_some(stopTime),
+            )
+        })
+    }
+}
+
+/// `fmi2EnterInitializationMode` (§2.1.6).
+///
+/// # Safety
+/// `c` from fmi2Instantiate.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(
+            c,
+            "fmi2EnterInitializationMode",
+            mask::INSTANTIATED,
+            |inst| inst.enter_initialization_mode(),
+        )
+    }
+}
+
+/// `fmi2ExitInitializationMode` (§2.1.6): builds the bearing from the parameters.
+///
+/// # Safety
+/// `c` from fmi2Instantiate.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(
+            c,
+            "fmi2ExitInitializationMode",
+            mask::INITIALIZATION_MODE,
+            |inst| inst.exit_initialization_mode(),
+        )
+    }
+}
+
+/// `fmi2Terminate` (§2.1.6).
+///
+/// # Safety
+/// `c` from fmi2Instantiate.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(
+            c,
+            "fmi2Terminate",
+            mask::STEP_COMPLETE | mask::STEP_FAILED,
+            |inst| inst.terminate(),
+        )
+    }
+}
+
+/// `fmi2Reset` (§2.1.6): back to the state after fmi2Instantiate, with every start value.
+///
+/// # Safety
+/// `c` from fmi2Instantiate.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { with_instance(c, "fmi2Reset", mask::ANY, |inst| inst.reset()) }
+}
+
+/// Shared body of the three typed getters.
+///
+/// # Safety
+/// `vr` and `value` valid for `nvr` elements.
+unsafe fn get_values<T>(
+    c: fmi2Component,
+    function: &'static str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    var_type: VarType,
+    convert: impl Fn(Scalar) -> T,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, function, mask::GET, |inst| {
+            let vrs = array(vr, nvr, "vr")?;
+            let values = array_mut(value, nvr, "value")?;
+            let got = inst.get(vrs, var_type)?;
+            for (slot, v) in values.iter_mut().zip(got) {
+                *slot = convert(v);
+            }
+            ok()
+        })
+    }
+}
+
+/// Shared body of the three typed setters.
+///
+/// # Safety
+/// `vr` and `value` valid for `nvr` elements.
+unsafe fn set_values<T: Copy>(
+    c: fmi2Component,
+    function: &'static str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    convert: impl Fn(T) -> Scalar,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, function, mask::SET, |inst| {
+            let vrs = array(vr, nvr, "vr")?;
+            let values: Vec<Scalar> = array(value, nvr, "value")?
+                .iter()
+                .map(|&v| convert(v))
+                .collect();
+            inst.set(vrs, &values)
+        })
+    }
+}
+
+/// `fmi2GetReal` (§2.1.7).
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `vr`, `value` valid for `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        get_values(
+            c,
+            "fmi2GetReal",
+            vr,
+            nvr,
+            value,
+            VarType::Real,
+            |s| match s {
+                Scalar::Real(v) => v,
+                _ => unreachable!("type checked"),
+            },
+        )
+    }
+}
+
+/// `fmi2GetInteger` (§2.1.7).
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `vr`, `value` valid for `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        get_values(
+            c,
+            "fmi2GetInteger",
+            vr,
+            nvr,
+            value,
+            VarType::Integer,
+            |s| match s {
+                Scalar::Integer(v) => v,
+                _ => unreachable!("type checked"),
+            },
+        )
+    }
+}
+
+/// `fmi2GetBoolean` (§2.1.7).
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `vr`, `value` valid for `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        get_values(
+            c,
+            "fmi2GetBoolean",
+            vr,
+            nvr,
+            value,
+            VarType::Boolean,
+            |s| match s {
+                Scalar::Boolean(v) => fmi2Boolean::from(v),
+                _ => unreachable!("type checked"),
+            },
+        )
+    }
+}
+
+/// `fmi2GetString` (§2.1.7): this FMU has no String variables, so any value reference is
+/// refused (nvr = 0 is fine).
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `vr`, `value` valid for `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2GetString", mask::GET, |_| {
+            let vrs = array(vr, nvr, "vr")?;
+            array_mut(value, nvr, "value")?;
+            no_strings(vrs)
+        })
+    }
+}
+
+fn no_strings(vrs: &[fmi2ValueReference]) -> Outcome {
+    match vrs.first() {
+        None => ok(),
+        Some(vr) => Err(Failure::error(format!(
+            "value reference {vr} is not a String variable: this FMU has none"
+        ))),
+    }
+}
+
+/// `fmi2SetReal` (§2.1.7): parameters before fmi2ExitInitializationMode, inputs at any time
+/// before a step; every value must be finite, `speed` >= 0.
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `vr`, `value` valid for `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { set_values(c, "fmi2SetReal", vr, nvr, value, Scalar::Real) }
+}
+
+/// `fmi2SetInteger` (§2.1.7): the integer parameters (counts, >= 0).
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `vr`, `value` valid for `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { set_values(c, "fmi2SetInteger", vr, nvr, value, Scalar::Integer) }
+}
+
+/// `fmi2SetBoolean` (§2.1.7): every Boolean is an output, so any value reference is refused
+/// with its name.
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `vr`, `value` valid for `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        set_values(c, "fmi2SetBoolean", vr, nvr, value, |b| {
+            Scalar::Boolean(b != FMI2_FALSE)
+        })
+    }
+}
+
+/// `fmi2SetString` (§2.1.7): no String variables.
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `vr`, `value` valid for `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2SetString", mask::SET, |_| {
+            let vrs = array(vr, nvr, "vr")?;
+            array(value, nvr, "value")?;
+            no_strings(vrs)
+        })
+    }
+}
+
+/// The state behind `state`, if this instance made it.
+fn owned_state<'a>(
+    inst: &Instance,
+    state: fmi2FMUstate,
+    name: &str,
+) -> Result<&'a mut FmuState, Failure> {
+    if state.is_null() {
+        return Err(Failure::error(format!(
+            "argument `{name}` is a null pointer"
+        )));
+    }
+    if !inst.states.contains(&(state as usize)) {
+        return Err(Failure::error(format!(
+            "argument `{name}` is not an FMU state of this instance (made by fmi2GetFMUstate or \
+             fmi2DeSerializeFMUstate of this instance and not freed)"
+        )));
+    }
+    // SAFETY: the address is in `states`: a live Box<FmuState> of this instance, which only
+    // this instance's calls (never concurrent, FMI 2.0.4 §2.1.5) touch.
+    Ok(unsafe { &mut *(state as *mut FmuState) })
+}
+
+/// Stores `sim` in `*slot`: overwrites the state there if it is one of this instance's,
+/// else allocates a new one.
+fn store_state(inst: &mut Instance, slot: &mut fmi2FMUstate, sim: super::instance::Simulation) {
+    if !slot.is_null() && inst.states.contains(&(*slot as usize)) {
+        // SAFETY: a live state of this instance (see owned_state).
+        unsafe { (*(*slot as *mut FmuState)).sim = sim };
+    } else {
+        let address = Box::into_raw(Box::new(FmuState { sim }));
+        inst.states.insert(address as usize);
+        *slot = address.cast();
+    }
+}
+
+/// `fmi2GetFMUstate` (§2.1.8): saves the complete state. If `*FMUstate` is a state of this
+/// instance it is overwritten, otherwise a new one is made.
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `FMUstate` a valid pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2GetFMUstate", mask::ANY, |inst| {
+            let slot = out(FMUstate, "FMUstate")?;
+            let sim = inst.sim.clone();
+            store_state(inst, slot, sim);
+            ok()
+        })
+    }
+}
+
+/// `fmi2SetFMUstate` (§2.1.8): restores a state of this instance; stepping on from it
+/// reproduces the original run bit for bit.
+///
+/// # Safety
+/// `c` from fmi2Instantiate.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2SetFMUstate", mask::ANY, |inst| {
+            let sim = owned_state(inst, FMUstate, "FMUstate")?.sim.clone();
+            inst.restore(sim);
+            ok()
+        })
+    }
+}
+
+/// `fmi2FreeFMUstate` (§2.1.8): frees a state and sets `*FMUstate` to null; a null
+/// `*FMUstate` is ignored.
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `FMUstate` a valid pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2FreeFMUstate", mask::ANY, |inst| {
+            let slot = out(FMUstate, "FMUstate")?;
+            if slot.is_null() {
+                return ok();
+            }
+            owned_state(inst, *slot, "*FMUstate")?;
+            inst.states.remove(&(*slot as usize));
+            // SAFETY: a live state of this instance, now removed from its set.
+            drop(Box::from_raw(*slot as *mut FmuState));
+            *slot = std::ptr::null_mut();
+            ok()
+        })
+    }
+}
+
+/// `fmi2SerializedFMUstateSize` (§2.1.8).
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `size` a valid pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2SerializedFMUstateSize", mask::ANY, |inst| {
+            let size = out(size, "size")?;
+            let state = owned_state(inst, FMUstate, "FMUstate")?;
+            *size = serialize(&state.sim, inst.guid()).len();
+            ok()
+        })
+    }
+}
+
+/// `fmi2SerializeFMUstate` (§2.1.8): writes the state into `serializedState`, which must hold
+/// at least fmi2SerializedFMUstateSize bytes (the layout is documented in
+/// [`super::state`]).
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `serializedState` valid for `size` bytes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2SerializeFMUstate", mask::ANY, |inst| {
+            let state = owned_state(inst, FMUstate, "FMUstate")?;
+            let bytes = serialize(&state.sim, inst.guid());
+            if size < bytes.len() {
+                return Err(Failure::error(format!(
+                    "size = {size} is too small: the state takes {} bytes \
+                     (ask fmi2SerializedFMUstateSize)",
+                    bytes.len()
+                )));
+            }
+            let buffer = array_mut(serializedState.cast::<u8>(), bytes.len(), "serializedState")?;
+            buffer.copy_from_slice(&bytes);
+            ok()
+        })
+    }
+}
+
+/// `fmi2DeSerializeFMUstate` (§2.1.8): a new state of this instance from bytes written by
+/// fmi2SerializeFMUstate of an instance of the same bundle (GUID), in any process. A
+/// truncated, altered or foreign buffer gives fmi2Error and a message.
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `serializedState` valid for `size` bytes; `FMUstate` a valid
+/// pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2DeSerializeFMUstate", mask::ANY, |inst| {
+            let bytes = array(serializedState.cast::<u8>(), size, "serializedState")?;
+            let slot = out(FMUstate, "FMUstate")?;
+            let sim = deserialize(bytes, inst.table(), inst.guid()).map_err(Failure::error)?;
+            store_state(inst, slot, sim);
+            ok()
+        })
+    }
+}
+
+/// `fmi2GetDirectionalDerivative` (§2.1.9): not provided (providesDirectionalDerivative =
+/// false); returns fmi2Error with a message.
+///
+/// # Safety
+/// `c` from fmi2Instantiate.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    let _ = (
+        vUnknown_ref,
+        nUnknown,
+        vKnown_ref,
+        nKnown,
+        dvKnown,
+        dvUnknown,
+    );
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2GetDirectionalDerivative", mask::GET, |_| {
+            Err(Failure::error(
+                "directional derivatives are not provided by this FMU \
+                 (providesDirectionalDerivative = false)",
+            ))
+        })
+    }
+}
+
+/// `fmi2SetRealInputDerivatives` (§4.2.1): not provided (canInterpolateInputs = false);
+/// returns fmi2Error with a message.
+///
+/// # Safety
+/// `c` from fmi2Instantiate.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    let _ = (vr, nvr, order, value);
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2SetRealInputDerivatives", mask::SET, |_| {
+            Err(Failure::error(
+                "input derivatives are not supported: inputs are held constant over a step \
+                 (canInterpolateInputs = false)",
+            ))
+        })
+    }
+}
+
+/// `fmi2GetRealOutputDerivatives` (§4.2.1): not provided (maxOutputDerivativeOrder = 0);
+/// returns fmi2Error with a message.
+///
+/// # Safety
+/// `c` from fmi2Instantiate.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    let _ = (vr, nvr, order, value);
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(
+            c,
+            "fmi2GetRealOutputDerivatives",
+            mask::STEP_COMPLETE | mask::STEP_FAILED | mask::TERMINATED | mask::ERROR,
+            |_| {
+                Err(Failure::error(
+                    "output derivatives are not provided by this FMU (maxOutputDerivativeOrder = 0)",
+                ))
+            },
+        )
+    }
+}
+
+/// `fmi2DoStep` (§4.2.2): see [`Instance::do_step`]. fmi2Discard when the bearing cannot
+/// complete the step; then fmi2GetRealStatus(fmi2LastSuccessfulTime) and
+/// fmi2GetBooleanStatus(fmi2Terminated) tell where it stopped.
+///
+/// # Safety
+/// `c` from fmi2Instantiate.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    let _ = noSetFMUStatePriorToCurrentPoint;
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2DoStep", mask::STEP_COMPLETE, |inst| {
+            inst.do_step(currentCommunicationPoint, communicationStepSize)
+        })
+    }
+}
+
+/// `fmi2CancelStep` (§4.2.2): steps are synchronous and never pending, so there is never a
+/// step to cancel: fmi2Error with a message.
+///
+/// # Safety
+/// `c` from fmi2Instantiate.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract. CancelStep is allowed in stepInProgress only, which never
+    // occurs; every other state is a wrong call.
+    unsafe {
+        with_instance(c, "fmi2CancelStep", mask::ANY, |_| {
+            Err(Failure::error(
+                "no step is pending: fmi2DoStep is synchronous and never returns fmi2Pending",
+            ))
+        })
+    }
+}
+
+/// Status queries that this FMU cannot answer give fmi2Discard (§4.2.3).
+fn not_available(inst: &Instance, function: &str, kind: fmi2StatusKind) -> Outcome {
+    inst.log(
+        fmi2Status::fmi2Discard,
+        Category::Discard,
+        &format!("{function}: status kind {kind} is not available from this FMU"),
+    );
+    Ok(fmi2Status::fmi2Discard)
+}
+
+/// `fmi2GetStatus` (§4.2.3): fmi2DoStepStatus is only meaningful after fmi2Pending, which
+/// never happens: fmi2Discard.
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `value` a valid pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2GetStatus", mask::STATUS, |inst| {
+            out(value, "value")?;
+            not_available(inst, "fmi2GetStatus", s)
+        })
+    }
+}
+
+/// `fmi2GetRealStatus` (§4.2.3): fmi2LastSuccessfulTime.
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `value` a valid pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2GetRealStatus", mask::STATUS, |inst| {
+            let value = out(value, "value")?;
+            if s == FMI2_LAST_SUCCESSFUL_TIME {
+                *value = inst.last_successful_time();
+                ok()
+            } else {
+                not_available(inst, "fmi2GetRealStatus", s)
+            }
+        })
+    }
+}
+
+/// `fmi2GetIntegerStatus` (§4.2.3): FMI 2.0 defines no integer status: fmi2Discard.
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `value` a valid pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2GetIntegerStatus", mask::STATUS, |inst| {
+            out(value, "value")?;
+            not_available(inst, "fmi2GetIntegerStatus", s)
+        })
+    }
+}
+
+/// `fmi2GetBooleanStatus` (§4.2.3): fmi2Terminated, true once a step was discarded.
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `value` a valid pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2GetBooleanStatus", mask::STATUS, |inst| {
+            let value = out(value, "value")?;
+            if s == FMI2_TERMINATED {
+                *value = fmi2Boolean::from(inst.terminated());
+                ok()
+            } else {
+                not_available(inst, "fmi2GetBooleanStatus", s)
+            }
+        })
+    }
+}
+
+/// `fmi2GetStringStatus` (§4.2.3): fmi2PendingStatus is only meaningful after fmi2Pending:
+/// fmi2Discard.
+///
+/// # Safety
+/// `c` from fmi2Instantiate; `value` a valid pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance(c, "fmi2GetStringStatus", mask::STATUS, |inst| {
+            out(value, "value")?;
+            not_available(inst, "fmi2GetStringStatus", s)
+        })
+    }
+}
