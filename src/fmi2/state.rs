@@ -227,7 +227,7 @@ pub fn deserialize(bytes: &[u8], table: &VariableTable, guid: &str) -> Result<Si
     let bearing = if r.flag()? {
         let n = usize::try_from(r.u64()?).map_err(|_| "bearing length out of range")?;
         let bearing = Bearing::from_bytes(r.take(n)?)
-            .map_err(|e| format!("the bearing's state cannot be restored: {e:?}"))?;
+            .map_err(|e| format!("the bearing's state cannot be restored: {e}"))?;
         if bearing.shells() != table.shells() {
             return Err(format!(
                 "the bearing has {} shells; this bundle has {}",

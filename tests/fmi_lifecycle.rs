@@ -1,0 +1,236 @@
+//! The whole FMI 2.0 life cycle through the shared library, as an importer drives it, and the
+//! paper's case (l = 120 at the default scales) for 0.04 s checked against a force balance
+//! and the Rust library itself.
+
+mod fmi_common;
+
+use fmi_common::{Api, Fmu, Status};
+use shell_bearing::fmi2::types::*;
+use shell_bearing::model::scales::Scales;
+use shell_bearing::{Bearing, Parameters};
+use std::ffi::CStr;
+
+#[test]
+fn every_function_resolves_and_reports_the_standard() {
+    let fmu = Fmu::unpack("resolve", 4, 21);
+    assert_eq!(Api::NAMES.len(), 34);
+    let platform = unsafe { CStr::from_ptr((fmu.api.fmi2GetTypesPlatform)()) };
+    let version = unsafe { CStr::from_ptr((fmu.api.fmi2GetVersion)()) };
+    assert_eq!(platform.to_str(), Ok("default"));
+    assert_eq!(version.to_str(), Ok("2.0"));
+}
+
+/// The paper's case for 0.04 s (10000 internal steps of Δt = 0.002, in 1000 communication
+/// steps of the default 40 µs): the shaft is steady (MODEL.md §5), and then the film force
+/// balances the load: Γ·F + l = 0, in SI force_y + load_y = 0. Tolerance 0.5 % of the load
+/// (the figure; the run gets within 1e-6).
+#[test]
+fn papers_case_for_40_ms_balances_the_load() {
+    let fmu = Fmu::unpack("paper", 4, 21);
+    let inst = fmu.instantiate("paper", false);
+    inst.initialize(0.0, Some(0.08));
+    // Initial state: shaft at rest at the origin, pressure ambient, no film force.
+    assert_eq!(
+        inst.reals(&["x", "y", "vx", "vy", "force_x", "force_y"]),
+        vec![0.0; 6]
+    );
+    assert_eq!(inst.real("shell[2].p[5]"), 101325.0);
+    let h = 4e-5;
+    let n = 1000;
+    for k in 0..n {
+        assert_eq!(
+            inst.step(k as f64 * h, h),
+            Status::fmi2OK,
+            "{:?}",
+            inst.messages()
+        );
+    }
+    // Every communication point was landed on exactly: 10 internal steps each.
+    assert_eq!(inst.integer("internal_steps"), 10 * n as i32);
+    assert!(inst.integer("newton_iterations") >= 1);
+    let [fx, fy, lx, ly, vx, vy] =
+        inst.reals(&["force_x", "force_y", "load_x", "load_y", "vx", "vy"])[..]
+    else {
+        unreachable!()
+    };
+    let load = lx.hypot(ly);
+    assert_eq!(ly, 91.1925);
+    let imbalance = (fx + lx).hypot(fy + ly) / load;
+    assert!(
+        imbalance < 0.005,
+        "force balance off by {:.3e} of the load",
+        imbalance
+    );
+    // Steady: velocities below 1e-4 in units of c·ν (5e-4 m/s).
+    let scale = 1e-5 * 500.0;
+    assert!(
+        vx.abs() < 1e-4 * scale && vy.abs() < 1e-4 * scale,
+        "vx {vx} vy {vy}"
+    );
+
+    // Shells 2 and 3 (under the load) carry almost all of it (MODEL.md §5).
+    let carried = inst.real("shell[2].force_y") + inst.real("shell[3].force_y");
+    assert!(carried / fy > 0.9, "shells 2, 3 carry {carried} of {fy} N");
+
+    // The totals are the sums over the shells; min_film is the least shell minimum.
+    let shells = 4;
+    let sum = |what: &str| -> f64 {
+        (1..=shells)
+            .map(|i| inst.real(&format!("shell[{i}].{what}")))
+            .sum()
+    };
+    assert!((sum("force_x") - fx).abs() <= 1e-12 * load);
+    assert!((sum("force_y") - fy).abs() <= 1e-12 * load);
+    let least = (1..=shells)
+        .map(|i| inst.real(&format!("shell[{i}].min_film")))
+        .fold(f64::INFINITY, f64::min);
+    assert_eq!(inst.real("min_film"), least);
+    let at = inst.integer("min_film_shell");
+    assert!((1..=shells as i32).contains(&at));
+    assert_eq!(inst.real(&format!("shell[{at}].min_film")), least);
+    assert_eq!(
+        inst.boolean("film_alarm"),
+        least < inst.real("min_film_limit")
+    );
+    // The pressure at the edges is ambient (boundary condition of eq. (1)).
+    for i in 1..=shells {
+        for k in [1, 21] {
+            let p = inst.real(&format!("shell[{i}].p[{k}]"));
+            assert!(
+                (p - 101325.0).abs() < 1e-6 * 101325.0,
+                "shell {i} station {k}: {p} Pa"
+            );
+        }
+    }
+
+    // The same run through the Rust library directly, converted with the scales of
+    // MODEL.md §6: the FMU adds nothing but units.
+    let scales = Scales::default();
+    let mut bearing = Bearing::new(Parameters::paper(scales.load_from_si(91.1925, 40.0))).unwrap();
+    for k in 1..=n {
+        bearing
+            .advance_to(scales.time_from_si(k as f64 * h))
+            .unwrap();
+    }
+    let shaft = bearing.shaft();
+    let [x, y] = inst.reals(&["x", "y"])[..] else {
+        unreachable!()
+    };
+    assert!(
+        (x - scales.length_to_si(shaft.x)).abs() <= 1e-12 * x.abs().max(1e-9),
+        "{x}"
+    );
+    assert!(
+        (y - scales.length_to_si(shaft.y)).abs() <= 1e-12 * y.abs().max(1e-9),
+        "{y}"
+    );
+    assert!((fy - scales.force_to_si(bearing.film_force()[1])).abs() <= 1e-12 * load);
+
+    unsafe {
+        assert_eq!((fmu.api.fmi2Terminate)(inst.c), Status::fmi2OK);
+        // Values stay readable after fmi2Terminate.
+        assert_eq!(inst.real("force_y"), fy);
+    }
+}
+
+/// fmi2Reset brings the instance back to the instantiated state with every start value: a
+/// reused instance runs exactly like a fresh one, even after parameters and inputs changed.
+#[test]
+fn a_reset_instance_runs_like_a_fresh_one() {
+    let fmu = Fmu::unpack("reset", 4, 21);
+    let fresh = fmu.instantiate("fresh", false);
+    fresh.initialize(0.0, None);
+    let expected = fresh.run(0.0, 1e-4, 20);
+
+    let reused = fmu.instantiate("reused", false);
+    assert_eq!(reused.set_real("Lambda", 10.0), Status::fmi2OK);
+    assert_eq!(reused.set_real("load_y", 50.0), Status::fmi2OK);
+    reused.initialize(0.0, None);
+    let other = reused.run(0.0, 1e-4, 5);
+    assert_ne!(other[4], expected[4]);
+    unsafe {
+        assert_eq!((fmu.api.fmi2Terminate)(reused.c), Status::fmi2OK);
+        assert_eq!((fmu.api.fmi2Reset)(reused.c), Status::fmi2OK);
+    }
+    assert_eq!(reused.real_param("Lambda"), 19.0);
+    reused.initialize(0.0, None);
+    assert_eq!(reused.run(0.0, 1e-4, 20), expected);
+}
+
+/// canHandleVariableCommunicationStepSize: steps of any length land exactly on their end
+/// (internal steps of dt, the last shortened), and the state after 1 ms does not depend on
+/// how the millisecond was cut into communication steps beyond round-off of the internal
+/// steps' lengths.
+#[test]
+fn variable_communication_steps_land_on_each_point() {
+    let fmu = Fmu::unpack("variable", 4, 21);
+    let a = fmu.instantiate("a", false);
+    a.initialize(0.0, None);
+    // 1 ms in one step: 250 internal steps of 4 µs.
+    assert_eq!(a.step(0.0, 1e-3), Status::fmi2OK);
+    assert_eq!(a.integer("internal_steps"), 250);
+
+    let b = fmu.instantiate("b", false);
+    b.initialize(0.0, None);
+    // 1 ms as 10 µs + 1 µs + 989 µs: 3 + 1 + 248 internal steps (the last of each shortened).
+    let mut t = 0.0;
+    for h in [1e-5, 1e-6, 9.89e-4] {
+        assert_eq!(b.step(t, h), Status::fmi2OK);
+        t += h;
+    }
+    assert_eq!(b.integer("internal_steps"), 3 + 1 + 248);
+    let (ya, yb) = (a.real("y"), b.real("y"));
+    // Different step sequences are different discretisations: agree to the time error of
+    // the θ-method over a few uneven steps (well below 1 % of the displacement).
+    assert!((ya - yb).abs() < 1e-2 * ya.abs(), "{ya} vs {yb}");
+    // A start time other than 0 shifts the clock only.
+    let c = fmu.instantiate("c", false);
+    c.initialize(10.0, None);
+    assert_eq!(c.step(10.0, 1e-3), Status::fmi2OK);
+    assert_eq!(c.integer("internal_steps"), 250);
+    assert!((c.real("y") - ya).abs() <= 1e-9 * ya.abs());
+    assert_eq!(c.last_successful_time(), 10.001);
+}
+
+/// A bundle of other size runs too: 3 shells, 11 stations.
+#[test]
+fn a_three_shell_bundle_instantiates_and_steps() {
+    let fmu = Fmu::unpack("three", 3, 11);
+    assert!(fmu.vrs.contains_key("shell[3].p[11]"));
+    assert!(!fmu.vrs.contains_key("shell[4].p[1]"));
+    let inst = fmu.instantiate("three", false);
+    inst.initialize(0.0, None);
+    assert_eq!(
+        inst.step(0.0, 2e-4),
+        Status::fmi2OK,
+        "{:?}",
+        inst.messages()
+    );
+    assert_eq!(inst.integer("internal_steps"), 50);
+    let fy: f64 = (1..=3)
+        .map(|i| inst.real(&format!("shell[{i}].force_y")))
+        .sum();
+    assert!((fy - inst.real("force_y")).abs() <= 1e-12 * inst.real("load_y"));
+    let _ = FMI2_TRUE;
+}
+
+trait ParamRead {
+    fn real_param(&self, name: &str) -> f64;
+}
+
+impl ParamRead for fmi_common::Instance<'_> {
+    /// A parameter read in Initialization Mode (fmi2GetReal is not allowed in Instantiated).
+    fn real_param(&self, name: &str) -> f64 {
+        unsafe {
+            assert_eq!(
+                (self.api().fmi2EnterInitializationMode)(self.c),
+                Status::fmi2OK
+            );
+        }
+        let v = self.real(name);
+        unsafe {
+            assert_eq!((self.api().fmi2Reset)(self.c), Status::fmi2OK);
+        }
+        v
+    }
+}
