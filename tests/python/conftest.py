@@ -1,0 +1,35 @@
+"""Fixtures of the fmpy tests: the bundled FMUs that tests/fmu.sh builds before pytest runs.
+
+  target/fmu/ShellBearing.fmu        fmu/bundle.sh
+  target/fmu/ShellBearing_3x11.fmu   fmu/bundle.sh --shells 3 --stations 11 \
+                                         --out target/fmu/ShellBearing_3x11.fmu
+"""
+
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+FMU_DIR = ROOT / "target" / "fmu"
+
+
+def _bundle(name: str, how: str) -> str:
+    path = FMU_DIR / name
+    if not path.exists():
+        pytest.fail(f"{path} is missing: build it with `{how}` (tests/fmu.sh does)")
+    return str(path)
+
+
+@pytest.fixture(scope="session")
+def fmu_path() -> str:
+    """The default bundle: 4 shells, 21 stations."""
+    return _bundle("ShellBearing.fmu", "fmu/bundle.sh")
+
+
+@pytest.fixture(scope="session")
+def small_fmu_path() -> str:
+    """A 3-shell, 11-station bundle of the same binary."""
+    return _bundle(
+        "ShellBearing_3x11.fmu",
+        "fmu/bundle.sh --shells 3 --stations 11 --out target/fmu/ShellBearing_3x11.fmu",
+    )

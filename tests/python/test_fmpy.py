@@ -1,0 +1,130 @@
+"""ShellBearing.fmu driven by fmpy, the way a Python user does.
+
+Every test checks a value computed independently of the FMU: fmpy's own validation, the
+force balance of the journal at a steady state (film force + load = 0), the shaft's new
+equilibrium after a load step, fmpy's exception for a refused input.
+"""
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.validation import validate_fmu
+
+# The paper's load l = 120 at the default scales (MODEL.md §6), in newtons.
+PAPER_LOAD = 91.1925
+# c·ν: velocities in units of the clearance per time unit; the steady-state criterion of
+# MODEL.md §4 is |u|, |v| < 1e-4 in those units.
+VELOCITY_UNIT = 1e-5 * 500.0
+BALANCE_TOLERANCE = 0.005  # 0.5 % of the load
+
+
+def load_input(times_loads):
+    """An fmpy input signal for load_y; two rows at one time make a step."""
+    return np.array(times_loads, dtype=[("time", np.float64), ("load_y", np.float64)])
+
+
+def test_validate_finds_no_problem_in_the_default_fmu(fmu_path):
+    assert validate_fmu(fmu_path) == []
+
+
+def test_validate_finds_no_problem_in_a_3_shell_11_station_bundle(small_fmu_path):
+    assert validate_fmu(small_fmu_path) == []
+    md = read_model_description(small_fmu_path)
+    names = {v.name for v in md.modelVariables}
+    assert "shell[3].p[11]" in names
+    assert "shell[4].p[1]" not in names and "shell[1].p[12]" not in names
+    # The GUID changes with N and K.
+    assert md.guid != read_model_description(small_fmu_path.replace("_3x11", "")).guid
+
+
+def test_model_description_declares_the_interface(fmu_path):
+    md = read_model_description(fmu_path)
+    cs = md.coSimulation
+    assert md.modelName == "ShellBearing" and cs.modelIdentifier == "ShellBearing"
+    assert cs.canHandleVariableCommunicationStepSize and cs.canGetAndSetFMUstate
+    assert cs.canSerializeFMUstate and cs.canNotUseMemoryManagementFunctions
+    assert not cs.providesDirectionalDerivative
+    assert md.defaultExperiment.startTime == "0" or float(md.defaultExperiment.startTime) == 0
+    assert float(md.defaultExperiment.stopTime) == 0.08
+    units = {u.name for u in md.unitDefinitions}
+    for v in md.modelVariables:
+        if v.type == "Real":
+            assert v.unit in units, v.name
+    inputs = {v.name: float(v.start) for v in md.modelVariables if v.causality == "input"}
+    assert inputs == {"speed": 9500.0, "load_x": 0.0, "load_y": PAPER_LOAD}
+
+
+def test_default_experiment_runs_and_the_film_carries_the_load(fmu_path):
+    result = simulate_fmu(
+        fmu_path, output=["force_x", "force_y", "load_x", "load_y", "vx", "vy", "internal_steps"]
+    )
+    assert result["time"][0] == 0.0
+    assert result["time"][-1] == pytest.approx(0.08, abs=1e-12)
+    # 20000 internal steps of dt = 0.002 (4 µs): every communication point landed on.
+    assert result["internal_steps"][-1] == 20000
+    # Steady state: the last quarter of the run has both velocities below 1e-4 (units c·ν).
+    tail = result[result["time"] >= 0.06]
+    assert np.all(np.abs(tail["vx"]) < 1e-4 * VELOCITY_UNIT)
+    assert np.all(np.abs(tail["vy"]) < 1e-4 * VELOCITY_UNIT)
+    # ... where the film force balances the load.
+    imbalance = np.hypot(tail["force_x"] + tail["load_x"], tail["force_y"] + tail["load_y"])
+    assert np.max(imbalance) < BALANCE_TOLERANCE * PAPER_LOAD
+
+
+def test_a_load_step_moves_the_shaft_to_a_new_equilibrium(fmu_path):
+    high = 1.25 * PAPER_LOAD
+    # The paper's case is steady from about 7000 steps (28 ms) on (MODEL.md §5).
+    signal = load_input([(0.0, PAPER_LOAD), (0.035, PAPER_LOAD), (0.035, high), (0.08, high)])
+    result = simulate_fmu(
+        fmu_path, stop_time=0.08, input=signal, output=["y", "vy", "force_y", "load_y"]
+    )
+    before = result[(result["time"] > 0.032) & (result["time"] < 0.035)]
+    after = result[result["time"] >= 0.075]
+    # fmpy interpolates the signal: equal to the set values up to round-off.
+    assert np.allclose(before["load_y"], PAPER_LOAD, rtol=1e-12, atol=0)
+    assert np.allclose(after["load_y"], high, rtol=1e-12, atol=0)
+    # Both are equilibria: at rest, and the film force balances the load in force there.
+    for part, load in [(before, PAPER_LOAD), (after, high)]:
+        assert np.all(np.abs(part["vy"]) < 1e-4 * VELOCITY_UNIT)
+        assert np.max(np.abs(part["force_y"] + load)) < BALANCE_TOLERANCE * load
+    # The heavier load pushes the shaft further along it (it moved by more than 10 %).
+    y0, y1 = before["y"][-1], after["y"][-1]
+    assert y1 > 1.1 * y0 > 0
+
+
+@pytest.mark.parametrize(
+    "value, words",
+    [(float("nan"), "`load_y` = NaN"), (float("inf"), "`load_y` = inf")],
+)
+def test_a_bad_input_raises_fmpys_exception_and_python_lives_on(fmu_path, value, words):
+    messages = []
+
+    def logger(env, name, status, category, message):
+        messages.append((status, category.decode(), message.decode()))
+
+    signal = load_input([(0.0, PAPER_LOAD), (0.001, PAPER_LOAD), (0.001, value), (0.002, value)])
+    with pytest.raises(FMICallException) as raised:
+        simulate_fmu(fmu_path, stop_time=0.002, input=signal, logger=logger)
+    assert raised.value.function == "fmi2SetReal" and raised.value.status == 3
+    assert (3, "logStatusError", f"fmi2SetReal: {words} is not allowed: expected a finite number") in messages
+    # The process lives on, and the FMU still works.
+    result = simulate_fmu(fmu_path, stop_time=0.001, output=["internal_steps"])
+    assert result["internal_steps"][-1] == 250
+
+
+def test_a_step_beyond_capacity_ends_the_run_at_the_last_good_state(fmu_path):
+    """fmi2Discard: fmpy asks fmi2Terminated and fmi2LastSuccessfulTime and stops there."""
+    messages = []
+
+    def logger(env, name, status, category, message):
+        messages.append((status, category.decode(), message.decode()))
+
+    signal = load_input([(0.0, 1e4), (0.01, 1e4)])
+    result = simulate_fmu(
+        fmu_path, stop_time=0.01, input=signal, output=["min_film"], logger=logger
+    )
+    assert result["time"][-1] < 0.01
+    assert np.all(result["min_film"] > 0)
+    discards = [m for s, c, m in messages if s == 2 and c == "logStatusDiscard"]
+    assert discards and "film collapsed" in discards[-1]
