@@ -93,6 +93,8 @@ def test_a_load_step_moves_the_shaft_to_a_new_equilibrium(fmu_path):
     assert y1 > 1.1 * y0 > 0
 
 
+# fmpy differentiates the input signal for its own bookkeeping; inf - inf warns there.
+@pytest.mark.filterwarnings("ignore:invalid value encountered in subtract")
 @pytest.mark.parametrize(
     "value, words",
     [(float("nan"), "`load_y` = NaN"), (float("inf"), "`load_y` = inf")],

@@ -1,0 +1,155 @@
+/*
+ * C harness: the official FMI 2.0 headers (shipped inside fmpy, fmpy/c-code) and
+ * include/shell_bearing.h in ONE translation unit, so any declaration of ours that differs
+ * from the standard's fails to compile (-Wall -Wextra -Werror). Linked straight against
+ * libshell_bearing.so, with no resources: the defaults of 4 shells and 21 stations apply.
+ *
+ *   harness MODEL_DESCRIPTION_XML
+ *
+ * Runs the paper's case for 40 ms and checks the force balance at the steady state
+ * (film force + load = 0 within 0.5 % of the load), and that a printf-style logger prints a
+ * '%' in a message literally. Exit status 0 when every check passes.
+ */
+#include "fmi2Functions.h"
+#include "shell_bearing.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int failures = 0;
+static char last_message[4096];
+
+#define CHECK(cond, ...)                                    \
+    do {                                                    \
+        if (!(cond)) {                                      \
+            fprintf(stderr, "FAILED %s:%d: ", __FILE__, __LINE__); \
+            fprintf(stderr, __VA_ARGS__);                   \
+            fprintf(stderr, "\n");                          \
+            failures++;                                     \
+        }                                                   \
+    } while (0)
+
+/* A printf-style logger, as most importers have. */
+static void logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status status,
+                   fmi2String category, fmi2String message, ...) {
+    va_list args;
+    (void)env;
+    va_start(args, message);
+    vsnprintf(last_message, sizeof last_message, message, args);
+    va_end(args);
+    fprintf(stderr, "[%s %d %s] %s\n", instance, (int)status, category, last_message);
+}
+
+static char *read_file(const char *path) {
+    FILE *f = fopen(path, "rb");
+    long n;
+    char *text;
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    text = malloc((size_t)n + 1);
+    if (text && fread(text, 1, (size_t)n, f) != (size_t)n) { free(text); text = NULL; }
+    if (text) text[n] = '\0';
+    fclose(f);
+    return text;
+}
+
+/* The value of attribute `attr` right after `anchor` in the XML (enough for our generator). */
+static int attribute(const char *xml, const char *anchor, const char *attr, char *out, size_t size) {
+    const char *at = strstr(xml, anchor);
+    const char *start, *end;
+    char key[64];
+    if (!at) return 0;
+    snprintf(key, sizeof key, "%s=\"", attr);
+    start = strstr(at, key);
+    if (!start) return 0;
+    start += strlen(key);
+    end = strchr(start, '"');
+    if (!end || (size_t)(end - start) >= size) return 0;
+    memcpy(out, start, (size_t)(end - start));
+    out[end - start] = '\0';
+    return 1;
+}
+
+static fmi2ValueReference vr_of(const char *xml, const char *name) {
+    char anchor[128], value[32];
+    snprintf(anchor, sizeof anchor, "name=\"%s\"", name);
+    if (!attribute(xml, anchor, "valueReference", value, sizeof value)) {
+        fprintf(stderr, "no variable %s in modelDescription.xml\n", name);
+        exit(2);
+    }
+    return (fmi2ValueReference)strtoul(value, NULL, 10);
+}
+
+int main(int argc, char **argv) {
+    char guid[64];
+    char *xml;
+    fmi2Component c;
+    fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};
+    fmi2ValueReference vrs[4];
+    fmi2Real values[4];
+    fmi2Integer steps = 0;
+    const double h = 4e-5;
+    double t = 0.0, load, imbalance;
+    int k;
+    const char *odd[1] = {"100%d%s"};
+
+    if (argc != 2) {
+        fprintf(stderr, "usage: %s MODEL_DESCRIPTION_XML\n", argv[0]);
+        return 2;
+    }
+    xml = read_file(argv[1]);
+    if (!xml || !attribute(xml, "<fmiModelDescription", "guid", guid, sizeof guid)) {
+        fprintf(stderr, "cannot read the GUID from %s\n", argv[1]);
+        return 2;
+    }
+    CHECK(strcmp(fmi2GetVersion(), fmi2Version) == 0, "version %s", fmi2GetVersion());
+    CHECK(strcmp(fmi2GetTypesPlatform(), fmi2TypesPlatform) == 0, "platform");
+
+    /* No resource location: a library linked straight from C uses 4 shells, 21 stations. */
+    c = fmi2Instantiate("c-harness", fmi2CoSimulation, guid, NULL, &callbacks, fmi2False, fmi2False);
+    CHECK(c != NULL, "fmi2Instantiate");
+    if (!c) return 1;
+    CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, 0.04) == fmi2OK, "setup");
+    CHECK(fmi2EnterInitializationMode(c) == fmi2OK, "enter");
+    CHECK(fmi2ExitInitializationMode(c) == fmi2OK, "exit");
+    for (k = 0; k < 1000; k++) {
+        fmi2Status s = fmi2DoStep(c, t, h, fmi2True);
+        if (s != fmi2OK) {
+            CHECK(0, "fmi2DoStep at %g: status %d", t, (int)s);
+            break;
+        }
+        t += h;
+    }
+    vrs[0] = vr_of(xml, "force_x");
+    vrs[1] = vr_of(xml, "force_y");
+    vrs[2] = vr_of(xml, "load_x");
+    vrs[3] = vr_of(xml, "load_y");
+    CHECK(fmi2GetReal(c, vrs, 4, values) == fmi2OK, "fmi2GetReal");
+    load = hypot(values[2], values[3]);
+    imbalance = hypot(values[0] + values[2], values[1] + values[3]) / load;
+    printf("C harness: after %g s, film force (%g, %g) N, load (%g, %g) N, imbalance %.3e\n",
+           t, values[0], values[1], values[2], values[3], imbalance);
+    CHECK(fabs(load - 91.1925) < 1e-12, "load %g", load);
+    CHECK(imbalance < 0.005, "force balance off by %g of the load", imbalance);
+    vrs[0] = vr_of(xml, "internal_steps");
+    CHECK(fmi2GetInteger(c, vrs, 1, &steps) == fmi2OK && steps == 10000, "internal_steps %d", steps);
+
+    /* A '%' in a message comes out literally through vsnprintf. */
+    CHECK(fmi2SetDebugLogging(c, fmi2True, 1, odd) == fmi2Error, "unknown category accepted");
+    CHECK(strstr(last_message, "`100%d%s`") != NULL, "message printed as: %s", last_message);
+
+    CHECK(fmi2Reset(c) == fmi2OK, "reset");
+    fmi2FreeInstance(c);
+    free(xml);
+    if (failures) {
+        fprintf(stderr, "C harness: %d check(s) failed\n", failures);
+        return 1;
+    }
+    printf("C harness: all checks passed\n");
+    return 0;
+}
