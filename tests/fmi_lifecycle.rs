@@ -36,7 +36,7 @@ fn papers_case_for_40_ms_balances_the_load() {
     );
     assert_eq!(inst.real("shell[2].p[5]"), 101325.0);
     let h = 4e-5;
-    let n = 1000;
+    let n: usize = 1000;
     for k in 0..n {
         assert_eq!(
             inst.step(k as f64 * h, h),
@@ -46,7 +46,7 @@ fn papers_case_for_40_ms_balances_the_load() {
         );
     }
     // Every communication point was landed on exactly: 10 internal steps each.
-    assert_eq!(inst.integer("internal_steps"), 10 * n as i32);
+    assert_eq!(inst.integer("internal_steps"), (10 * n) as i32);
     assert!(inst.integer("newton_iterations") >= 1);
     let [fx, fy, lx, ly, vx, vy] =
         inst.reals(&["force_x", "force_y", "load_x", "load_y", "vx", "vy"])[..]
@@ -73,7 +73,7 @@ fn papers_case_for_40_ms_balances_the_load() {
     assert!(carried / fy > 0.9, "shells 2, 3 carry {carried} of {fy} N");
 
     // The totals are the sums over the shells; min_film is the least shell minimum.
-    let shells = 4;
+    let shells: i32 = 4;
     let sum = |what: &str| -> f64 {
         (1..=shells)
             .map(|i| inst.real(&format!("shell[{i}].{what}")))
@@ -86,7 +86,7 @@ fn papers_case_for_40_ms_balances_the_load() {
         .fold(f64::INFINITY, f64::min);
     assert_eq!(inst.real("min_film"), least);
     let at = inst.integer("min_film_shell");
-    assert!((1..=shells as i32).contains(&at));
+    assert!((1..=shells).contains(&at));
     assert_eq!(inst.real(&format!("shell[{at}].min_film")), least);
     assert_eq!(
         inst.boolean("film_alarm"),
