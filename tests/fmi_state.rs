@@ -65,12 +65,8 @@ fn a_deserialized_state_runs_on_in_another_instance() {
 
 /// The child half of the cross-process test: deserializes the state in the file named by
 /// SHELL_BEARING_STATE_IN, runs 15 steps and writes the fingerprints to
-/// SHELL_BEARING_STATE_OUT. Started by `a_state_serialized_in_one_process_runs_on_in_another`.
-#[test]
-#[ignore = "run as a child process by a_state_serialized_in_one_process_runs_on_in_another"]
-fn child_process_runs_a_deserialized_state() {
-    let input = std::env::var("SHELL_BEARING_STATE_IN").expect("started by the parent test");
-    let output = std::env::var("SHELL_BEARING_STATE_OUT").expect("started by the parent test");
+/// SHELL_BEARING_STATE_OUT.
+fn child(input: &str, output: &str) {
     let bytes = std::fs::read(input).unwrap();
     let fmu = Fmu::unpack("child", 4, 21);
     let inst = fmu.instantiate("child", false);
@@ -92,8 +88,16 @@ fn child_process_runs_a_deserialized_state() {
     std::fs::write(output, text.join("\n")).unwrap();
 }
 
+/// Serializes a state, starts this test executable again as a child process (running this
+/// same test, which then takes the child's part), and compares the child's run with its own.
 #[test]
 fn a_state_serialized_in_one_process_runs_on_in_another() {
+    if let (Ok(input), Ok(output)) = (
+        std::env::var("SHELL_BEARING_STATE_IN"),
+        std::env::var("SHELL_BEARING_STATE_OUT"),
+    ) {
+        return child(&input, &output);
+    }
     let fmu = Fmu::unpack("parent", 4, 21);
     let inst = fmu.instantiate("parent", false);
     inst.initialize(0.0, None);
@@ -107,9 +111,8 @@ fn a_state_serialized_in_one_process_runs_on_in_another() {
     std::fs::write(&input, &bytes).unwrap();
     let child = std::process::Command::new(std::env::current_exe().unwrap())
         .args([
-            "--ignored",
             "--exact",
-            "child_process_runs_a_deserialized_state",
+            "a_state_serialized_in_one_process_runs_on_in_another",
             "--test-threads=1",
         ])
         .env("SHELL_BEARING_STATE_IN", &input)

@@ -435,6 +435,91 @@ mod tests {
         assert_eq!(a.len(), 38);
     }
 
+    /// The generated XML, parsed back with serde-xml-rs, says what the table says: every
+    /// variable with its reference, type, causality, variability, initial, unit and start;
+    /// every unit used is defined; ModelStructure lists every output and the initial unknowns
+    /// FMI 2.0.4 §2.2.8 requires; the GUID is the table's.
+    #[test]
+    fn parsed_xml_agrees_with_the_table() {
+        use crate::fmi2::variables::{Initial, Scalar};
+        for (shells, stations) in [(4, 21), (3, 11)] {
+            let table = VariableTable::new(shells, stations);
+            let md = from_xml(&to_xml(&table)).unwrap();
+            assert_eq!(md.guid, guid(&table));
+            assert_eq!(md.model_name, MODEL_IDENTIFIER);
+            assert_eq!(md.co_simulation.model_identifier, MODEL_IDENTIFIER);
+            assert_eq!(md.default_experiment.stop_time.parse::<f64>(), Ok(0.08));
+            let vars = &md.model_variables.variables;
+            assert_eq!(vars.len(), table.variables().len());
+            let defined: Vec<&str> = md
+                .unit_definitions
+                .units
+                .iter()
+                .map(|u| u.name.as_str())
+                .collect();
+            for (x, v) in vars.iter().zip(table.variables()) {
+                assert_eq!(x.name, v.name);
+                assert_eq!(x.value_reference, v.value_reference);
+                assert_eq!(x.causality, v.causality.as_str());
+                assert_eq!(x.variability, v.variability.as_str());
+                assert_eq!(x.initial.as_deref(), v.initial.map(|i| i.as_str()));
+                let (attributes, kind) = match (&x.real, &x.integer, &x.boolean) {
+                    (Some(a), None, None) => (a, VarType::Real),
+                    (None, Some(a), None) => (a, VarType::Integer),
+                    (None, None, Some(a)) => (a, VarType::Boolean),
+                    other => panic!("{}: not exactly one type element: {other:?}", v.name),
+                };
+                assert_eq!(kind, v.var_type, "{}", v.name);
+                assert_eq!(attributes.unit.as_deref(), v.unit, "{}", v.name);
+                if let Some(unit) = &attributes.unit {
+                    assert!(defined.contains(&unit.as_str()), "unit {unit} undefined");
+                }
+                let start = attributes.start.as_deref().map(|s| match v.var_type {
+                    VarType::Real => Scalar::Real(s.parse().unwrap()),
+                    VarType::Integer => Scalar::Integer(s.parse().unwrap()),
+                    VarType::Boolean => Scalar::Boolean(s.parse().unwrap()),
+                });
+                // Reals round-trip exactly through their shortest representation.
+                assert_eq!(start, v.start, "{}", v.name);
+                // FMI 2.0.4 §2.2.7: inputs and parameters have a start, calculated outputs
+                // none.
+                match (v.causality, v.initial) {
+                    (Causality::Output, Some(Initial::Calculated)) => assert!(start.is_none()),
+                    _ => assert!(start.is_some(), "{} has no start", v.name),
+                }
+            }
+            let outputs: Vec<usize> = md
+                .model_structure
+                .outputs
+                .unknowns
+                .iter()
+                .map(|u| u.index)
+                .collect();
+            let expected: Vec<usize> = table
+                .variables()
+                .iter()
+                .filter(|v| v.causality == Causality::Output)
+                .map(|v| v.value_reference as usize + 1)
+                .collect();
+            assert_eq!(outputs, expected);
+            assert_eq!(outputs.len(), 12 + shells * (11 + 3 * stations));
+            let initial: Vec<usize> = md
+                .model_structure
+                .initial_unknowns
+                .unknowns
+                .iter()
+                .map(|u| u.index)
+                .collect();
+            let expected: Vec<usize> = table
+                .variables()
+                .iter()
+                .filter(|v| v.initial == Some(Initial::Calculated))
+                .map(|v| v.value_reference as usize + 1)
+                .collect();
+            assert_eq!(initial, expected);
+        }
+    }
+
     #[test]
     fn xml_round_trips_through_serde_xml_rs() {
         let table = VariableTable::new(3, 11);
