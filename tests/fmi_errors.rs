@@ -36,6 +36,12 @@ fn recover(inst: &Instance) {
     inst.clear_log();
 }
 
+/// [`recover`], then initialise again (start 0, no stop time).
+fn restart(inst: &Instance) {
+    recover(inst);
+    inst.initialize(0.0, None);
+}
+
 #[test]
 fn a_null_instance_is_refused_by_every_function() {
     let fmu = Fmu::unpack("null-instance", 4, 21);
@@ -259,32 +265,27 @@ fn calls_in_the_wrong_state_are_errors_that_name_the_state() {
             (a.fmi2GetRealStatus)(inst.c, FMI2_LAST_SUCCESSFUL_TIME, &mut r),
             &["Instantiated"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         assert_error(
             &inst,
             (a.fmi2SetupExperiment)(inst.c, 0, 0.0, 0.0, 0, 0.0),
             &["stepComplete"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         assert_error(
             &inst,
             (a.fmi2EnterInitializationMode)(inst.c),
             &["stepComplete"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         assert_error(
             &inst,
             inst.set_real("Lambda", 10.0),
             &["fixed parameter", "Lambda"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         assert_error(&inst, (a.fmi2CancelStep)(inst.c), &["no step is pending"]);
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         assert_eq!((a.fmi2Terminate)(inst.c), Status::fmi2OK);
         assert_error(&inst, (a.fmi2DoStep)(inst.c, 0.0, 1e-4, 1), &["Terminated"]);
         recover(&inst);
@@ -308,15 +309,13 @@ fn null_pointers_are_named() {
             (a.fmi2GetReal)(inst.c, null(), 1, &mut r),
             &["`vr`", "null"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         assert_error(
             &inst,
             (a.fmi2GetReal)(inst.c, &vr, 1, null_mut()),
             &["`value`", "null"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         // nvr = 0 needs no arrays.
         assert_eq!(
             (a.fmi2GetReal)(inst.c, null(), 0, null_mut()),
@@ -375,24 +374,21 @@ fn null_pointers_are_named() {
             (a.fmi2SetDebugLogging)(inst.c, 1, 1, bad.as_ptr()),
             &["`categories[0]`"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         assert_eq!(inst.step(0.0, 1e-4), Status::fmi2OK);
         assert_error(
             &inst,
             (a.fmi2GetRealStatus)(inst.c, FMI2_LAST_SUCCESSFUL_TIME, null_mut()),
             &["`value`"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         let mut b = 0;
         assert_error(
             &inst,
             (a.fmi2GetBooleanStatus)(inst.c, FMI2_TERMINATED, null_mut()),
             &["`value`"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         assert_eq!(
             (a.fmi2GetBooleanStatus)(inst.c, FMI2_TERMINATED, &mut b),
             Status::fmi2OK
@@ -417,34 +413,29 @@ fn unknown_and_mistyped_value_references_are_named() {
             (a.fmi2GetReal)(inst.c, &unknown, 1, &mut r),
             &["value reference 999999", "not a variable"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         let alarm = fmu.vr("film_alarm");
         assert_error(
             &inst,
             (a.fmi2GetReal)(inst.c, &alarm, 1, &mut r),
             &["film_alarm", "Boolean", "not a Real"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         let x = fmu.vr("x");
         assert_error(
             &inst,
             (a.fmi2GetInteger)(inst.c, &x, 1, &mut i),
             &["`x`", "not a Integer"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         assert_error(
             &inst,
             (a.fmi2GetString)(inst.c, &x, 1, &mut s),
             &["not a String variable"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         assert_error(&inst, inst.set_real("x", 1.0), &["`x`", "is an output"]);
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         let one = FMI2_TRUE;
         assert_error(
             &inst,
@@ -460,8 +451,7 @@ fn unknown_and_mistyped_value_references_are_named() {
             (a.fmi2SetReal)(inst.c, vrs.as_ptr(), 2, values.as_ptr()),
             &["999999"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         assert_eq!(inst.real("load_y"), 91.1925);
     }
 }
@@ -598,22 +588,19 @@ fn functions_not_provided_say_so() {
             (a.fmi2GetDirectionalDerivative)(inst.c, &vr, 1, &known, 1, &dv, &mut out),
             &["providesDirectionalDerivative = false"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         assert_error(
             &inst,
             (a.fmi2SetRealInputDerivatives)(inst.c, &known, 1, &order, &dv),
             &["canInterpolateInputs = false"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         assert_error(
             &inst,
             (a.fmi2GetRealOutputDerivatives)(inst.c, &vr, 1, &order, &mut out),
             &["maxOutputDerivativeOrder = 0"],
         );
-        recover(&inst);
-        inst.initialize(0.0, None);
+        restart(&inst);
         // Status kinds the FMU cannot answer give fmi2Discard (FMI 2.0.4 §4.2.3).
         let mut status = Status::fmi2OK;
         let mut i = 0;
