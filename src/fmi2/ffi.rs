@@ -196,3 +196,83 @@ pub unsafe fn string<'a>(ptr: fmi2String, name: &str) -> Result<&'a str, Failure
     text.to_str()
         .map_err(|_| Failure::error(format!("argument `{name}` is not UTF-8")))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::instance::{Failure, mask};
+    use crate::fmi2::model_description::guid;
+    use crate::fmi2::types::fmi2CallbackFunctions;
+    use crate::fmi2::variables::VariableTable;
+
+    fn instance() -> fmi2Component {
+        let callbacks = fmi2CallbackFunctions {
+            logger: None,
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: std::ptr::null_mut(),
+        };
+        let table = VariableTable::new(4, 21);
+        let guid = guid(&table);
+        Box::into_raw(Box::new(Instance::new("t", callbacks, false, table, guid))).cast()
+    }
+
+    fn free(c: fmi2Component) {
+        // SAFETY: made by Box::into_raw above.
+        drop(unsafe { Box::from_raw(c as *mut Instance) });
+    }
+
+    #[test]
+    fn a_panic_becomes_an_error_and_the_error_state() {
+        let c = instance();
+        // SAFETY: a live instance.
+        let status = unsafe { with_instance(c, "test", mask::ANY, |_| panic!("boom at 100%")) };
+        assert_eq!(status, fmi2Status::fmi2Error);
+        // SAFETY: still live.
+        assert_eq!(unsafe { instance_of(c) }.unwrap().phase(), Phase::Error);
+        // The error state allows only what the mask says.
+        let status =
+            unsafe { with_instance(c, "test", mask::STEP_COMPLETE, |_| Ok(fmi2Status::fmi2OK)) };
+        assert_eq!(status, fmi2Status::fmi2Error);
+        let status = unsafe { with_instance(c, "test", mask::ERROR, |_| Ok(fmi2Status::fmi2OK)) };
+        assert_eq!(status, fmi2Status::fmi2OK);
+        free(c);
+    }
+
+    #[test]
+    fn failures_move_to_the_error_state_and_handles_are_checked() {
+        let c = instance();
+        let status = unsafe {
+            with_instance(c, "test", mask::ANY, |_| {
+                Err(Failure::error("bad argument"))
+            })
+        };
+        assert_eq!(status, fmi2Status::fmi2Error);
+        assert_eq!(unsafe { instance_of(c) }.unwrap().phase(), Phase::Error);
+        // A null or misaligned handle is refused without being dereferenced.
+        assert!(unsafe { instance_of(std::ptr::null_mut()) }.is_none());
+        assert!(unsafe { instance_of((c as usize + 1) as fmi2Component) }.is_none());
+        free(c);
+        assert_eq!(boundary(7, || panic!("no instance")), 7);
+    }
+
+    #[test]
+    fn pointer_helpers_name_the_argument() {
+        let e = unsafe { array::<u32>(std::ptr::null(), 3, "vr") }.unwrap_err();
+        assert!(e.message.contains("`vr`") && e.message.contains("3 elements"));
+        assert_eq!(
+            unsafe { array::<u32>(std::ptr::null(), 0, "vr") }.unwrap(),
+            &[] as &[u32]
+        );
+        let e = unsafe { array::<u32>(8 as *const u32, usize::MAX, "vr") }.unwrap_err();
+        assert!(e.message.contains("not a size"));
+        let e = unsafe { out::<f64>(std::ptr::null_mut(), "value") }.unwrap_err();
+        assert!(e.message.contains("`value`"));
+        let e = unsafe { string(std::ptr::null(), "instanceName") }.unwrap_err();
+        assert!(e.message.contains("`instanceName`"));
+        let bad = [0xffu8, 0xfe, 0];
+        let e = unsafe { string(bad.as_ptr().cast(), "name") }.unwrap_err();
+        assert!(e.message.contains("UTF-8"));
+    }
+}
