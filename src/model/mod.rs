@@ -7,6 +7,7 @@ pub mod layout;
 pub mod mesh;
 pub mod parameters;
 pub mod reynolds;
+pub mod scales;
 pub mod system;
 
 pub use geometry::Geometry;
