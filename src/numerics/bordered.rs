@@ -41,7 +41,7 @@ pub struct BorderRow {
 }
 
 impl BorderRow {
-    /// Σ value·x[index] over the entries, in four interleaved partial sums (a single running
+    /// Σ value·`x[index]` over the entries, in four interleaved partial sums (a single running
     /// sum would wait on every addition).
     #[inline]
     pub fn dot(&self, x: &[f64]) -> f64 {
