@@ -146,21 +146,37 @@ fn main() {
     }
     shares.insert("other".into(), json!((total - accounted) / total));
 
-    // The dense baseline on the same first steps.
+    // The dense baseline on the same first steps, with the same Newton (factorisation
+    // carried over) and with full Newton (a factorisation every iteration) for both.
     let mut dense_ratio = Map::new();
+    let mut dense_ratio_full = Map::new();
     let mut dense_rows = Vec::new();
     for intervals in [20, 40] {
-        let banded = median(args.repeats, || {
-            time_steps(Bearing::new(paper(intervals, 4)).unwrap(), args.dense_steps)
-        });
-        let mut params = paper(intervals, 4);
-        params.solver.linear_solver = LinearSolver::Dense;
-        let dense = median(1, || {
-            time_steps(Bearing::new(params.clone()).unwrap(), args.dense_steps)
-        });
-        let ratio = dense.seconds / banded.seconds;
-        dense_ratio.insert(intervals.to_string(), json!(ratio));
-        dense_rows.push((intervals, banded, dense, ratio));
+        for reuse in [true, false] {
+            let mut params = paper(intervals, 4);
+            params.solver.reuse_jacobian = reuse;
+            // Full Newton with dense LU takes 0.1 s a step at J = 40: a fifth of the steps.
+            let steps = if reuse {
+                args.dense_steps
+            } else {
+                args.dense_steps / 5
+            };
+            let banded = median(args.repeats, || {
+                time_steps(Bearing::new(params.clone()).unwrap(), steps)
+            });
+            params.solver.linear_solver = LinearSolver::Dense;
+            let dense = median(1, || {
+                time_steps(Bearing::new(params.clone()).unwrap(), steps)
+            });
+            let ratio = dense.seconds / banded.seconds;
+            let table = if reuse {
+                &mut dense_ratio
+            } else {
+                &mut dense_ratio_full
+            };
+            table.insert(intervals.to_string(), json!(ratio));
+            dense_rows.push((intervals, reuse, steps, banded, dense, ratio));
+        }
     }
 
     // Cost against the number of shells.
@@ -201,6 +217,7 @@ fn main() {
             "time_shares_j40_transient": shares,
             "dense_steps": args.dense_steps,
             "dense_ratio": dense_ratio,
+            "dense_ratio_full_newton": dense_ratio_full,
             "steps_per_second_by_shells_j40_transient": by_shells,
         });
         println!("{summary}");
@@ -243,13 +260,15 @@ fn main() {
         );
     }
     println!();
-    println!(
-        "Dense LU of the whole Jacobian against banded LU + Schur, first {} steps:",
-        args.dense_steps
-    );
-    for (j, banded, dense, ratio) in &dense_rows {
+    println!("Dense LU of the whole Jacobian against banded LU + Schur, on the first steps:");
+    for (j, reuse, steps, banded, dense, ratio) in &dense_rows {
+        let newton = if *reuse {
+            "factorisation carried over"
+        } else {
+            "full Newton"
+        };
         println!(
-            "  J = {j}: banded {:.4} s, dense {:.3} s: dense/banded = {ratio:.0}",
+            "  J = {j}, {newton}, {steps} steps: banded {:.4} s, dense {:.3} s: dense/banded = {ratio:.0}",
             banded.seconds, dense.seconds
         );
     }
