@@ -226,3 +226,47 @@ fn contacts_stay_complementary_through_chatter_at_l_65() {
         bearing.contact_changes()
     );
 }
+
+#[test]
+#[ignore = "long run: about 25000 steps"]
+fn an_oblique_load_is_balanced_in_both_components() {
+    // l = (60, 100): the extension of eqs. (3)-(4) to loads in any direction (MODEL.md §3).
+    let params = Parameters {
+        load: [60.0, 100.0],
+        ..Parameters::paper(120.0)
+    };
+    let mut bearing = Bearing::new(params.clone()).unwrap();
+    run_to_rest(&mut bearing, 1e-9, 40000);
+    let f = bearing.film_force();
+    let gamma = params.journal_coefficient;
+    for c in 0..2 {
+        assert!((gamma * f[c] + params.load[c]).abs() < 1e-6, "{f:?}");
+    }
+    // The shaft has moved along the load: towards +x as well as +y.
+    let s = bearing.shaft();
+    assert!(s.x > 0.3 && s.y > 2.0, "{s:?}");
+}
+
+#[test]
+#[ignore = "long run: about 26000 steps"]
+fn a_lower_bearing_number_lets_the_shaft_sink_and_the_film_thin() {
+    // Λ is proportional to the speed: slowing the journal from Λ = 19 to 15 at the same load
+    // must move the shaft further along the load and thin the film, to a new balance.
+    let mut bearing = Bearing::new(Parameters::paper(120.0)).unwrap();
+    run_to_rest(&mut bearing, 1e-9, 40000);
+    let (before, film_before) = (bearing.shaft(), bearing.min_film().value);
+    bearing.set_bearing_number(15.0).unwrap();
+    run_to_rest(&mut bearing, 1e-9, 40000);
+    let (after, film_after) = (bearing.shaft(), bearing.min_film().value);
+    eprintln!(
+        "Λ 19 -> 15: y {} -> {}, min film {film_before} -> {film_after}",
+        before.y, after.y
+    );
+    assert!(after.y > before.y + 0.1, "{before:?} -> {after:?}");
+    assert!(film_after < film_before - 0.02);
+    let f = bearing.film_force();
+    assert!(
+        (40.0 * f[1] + 120.0).abs() < 1e-6 && (40.0 * f[0]).abs() < 1e-6,
+        "{f:?}"
+    );
+}
