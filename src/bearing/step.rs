@@ -348,24 +348,8 @@ impl Bearing {
                         && l.inputs.bearing_number == inputs.bearing_number
                         && l.modes == modes
                 });
-            let Workspace {
-                system,
-                dense,
-                update,
-                old,
-                profile,
-                ..
-            } = &mut work;
-            let mut problem = StepProblem {
-                disc: &self.disc,
-                old,
-                inputs,
-                modes: &modes,
-                system,
-                dense,
-                profile,
-                linearisation: &mut self.linearisation,
-            };
+            let (mut problem, update) =
+                work.problem(&self.disc, inputs, &modes, &mut self.linearisation);
             let outcome = newton::solve(&mut problem, &mut trial, update, &convergence, reuse);
             report.newton_iterations += outcome.iterations();
             report.linearisations += outcome.linearisations();
@@ -428,26 +412,14 @@ impl Bearing {
         let Some(record) = self.linearisation.clone() else {
             return;
         };
+        // The Jacobian does not depend on the old time level: the one in the workspace serves.
         let mut work = std::mem::replace(&mut self.work, Workspace::new_empty());
-        self.disc
-            .update_old_level(&self.state, record.inputs.bearing_number, &mut work.old);
-        let Workspace {
-            system,
-            dense,
-            old,
-            profile,
-            ..
-        } = &mut work;
-        let mut problem = StepProblem {
-            disc: &self.disc,
-            old,
-            inputs: record.inputs,
-            modes: &record.modes,
-            system,
-            dense,
-            profile,
-            linearisation: &mut self.linearisation,
-        };
+        let (mut problem, _) = work.problem(
+            &self.disc,
+            record.inputs,
+            &record.modes,
+            &mut self.linearisation,
+        );
         if problem.linearise(&record.point).is_err() {
             self.linearisation = None;
         }
@@ -456,6 +428,35 @@ impl Bearing {
 }
 
 impl Workspace {
+    /// The step's system over this workspace's storage, and the Newton update's buffer.
+    fn problem<'a>(
+        &'a mut self,
+        disc: &'a Discretisation,
+        inputs: StepInputs,
+        modes: &'a ContactModes,
+        linearisation: &'a mut Option<Linearisation>,
+    ) -> (StepProblem<'a>, &'a mut [f64]) {
+        let Workspace {
+            system,
+            dense,
+            update,
+            old,
+            profile,
+            ..
+        } = self;
+        let problem = StepProblem {
+            disc,
+            old,
+            inputs,
+            modes,
+            system,
+            dense,
+            profile,
+            linearisation,
+        };
+        (problem, update)
+    }
+
     /// A placeholder holding no storage, while the real one is lent out.
     fn new_empty() -> Self {
         Workspace {

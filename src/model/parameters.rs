@@ -186,17 +186,6 @@ impl Parameters {
 
     /// Checks every field; the first one out of range is reported.
     pub fn validate(&self) -> Result<(), ParameterError> {
-        let count = |name, value: usize, min: usize, max: usize| {
-            if value < min || value > max {
-                Err(ParameterError {
-                    name,
-                    value: value as f64,
-                    expected: format!("an integer from {min} to {max}"),
-                })
-            } else {
-                Ok(())
-            }
-        };
         count("shells", self.shells, 2, 64)?;
         count("intervals", self.intervals, 4, 4000)?;
 
@@ -294,17 +283,6 @@ impl SolverControls {
             self.newton_tolerance > 0.0 && self.newton_tolerance < 1e-2,
             "a number in (0, 0.01)",
         )?;
-        let count = |name, value: usize, min: usize, max: usize| {
-            if value < min || value > max {
-                Err(ParameterError {
-                    name,
-                    value: value as f64,
-                    expected: format!("an integer from {min} to {max}"),
-                })
-            } else {
-                Ok(())
-            }
-        };
         count(
             "solver.max_newton_iterations",
             self.max_newton_iterations,
@@ -336,6 +314,19 @@ impl SolverControls {
             self.max_contraction > 0.0 && self.max_contraction < 1.0,
             "a factor strictly between 0 and 1",
         )
+    }
+}
+
+/// A count that must lie in [min, max].
+fn count(name: &'static str, value: usize, min: usize, max: usize) -> Result<(), ParameterError> {
+    if value < min || value > max {
+        Err(ParameterError {
+            name,
+            value: value as f64,
+            expected: format!("an integer from {min} to {max}"),
+        })
+    } else {
+        Ok(())
     }
 }
 

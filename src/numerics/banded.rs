@@ -254,41 +254,7 @@ impl BandLu {
 
     /// Solves A x = b in place (b becomes x).
     pub fn solve(&self, b: &mut [f64]) {
-        let BandMatrix {
-            n,
-            kl,
-            ku,
-            ld,
-            ref data,
-        } = self.factors;
-        assert_eq!(b.len(), n, "right-hand side has the wrong length");
-        let kv = kl + ku;
-        // Forward: apply the interchanges and L.
-        for k in 0..n {
-            let p = self.pivots[k];
-            if p != k {
-                b.swap(k, p);
-            }
-            let (bk, m) = (b[k], self.below[k]);
-            if bk != 0.0 && m > 0 {
-                let col = k * ld + kv;
-                for (bi, &l) in b[k + 1..=k + m].iter_mut().zip(&data[col + 1..=col + m]) {
-                    *bi -= l * bk;
-                }
-            }
-        }
-        // Backward: U, stored with upper bandwidth kl + ku, by columns.
-        for k in (0..n).rev() {
-            let col = k * ld + kv;
-            let bk = b[k] * self.inverse_diagonal[k];
-            b[k] = bk;
-            let m = self.above[k];
-            if bk != 0.0 && m > 0 {
-                for (bi, &u) in b[k - m..k].iter_mut().zip(&data[col - m..col]) {
-                    *bi -= u * bk;
-                }
-            }
-        }
+        BandLu::solve_blocks(std::slice::from_ref(self), b);
     }
 
     /// Solves A_i x_i = b_i for several factorisations of one order n at once, b the
