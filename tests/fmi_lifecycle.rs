@@ -234,3 +234,35 @@ impl ParamRead for fmi_common::Instance<'_> {
         v
     }
 }
+
+/// Far from time zero the host's times carry more round-off than the bearing's own
+/// tolerance for it (an ulp of 1000 s is 1.1e-13 s, 5.7e-11 in units of 1/ν): every
+/// communication step must still be whole internal steps of dt, with no extra sliver of a
+/// step for the round-off, and the motion must not depend on where the clock started.
+#[test]
+fn communication_points_far_from_time_zero_take_whole_internal_steps() {
+    let fmu = Fmu::unpack("late", 4, 21);
+    let h = 4e-5; // ten internal steps of 4 µs
+    let n: i32 = 200;
+    let run = |start: f64| {
+        let inst = fmu.instantiate("late", false);
+        inst.initialize(start, None);
+        let mut t = start;
+        for _ in 0..n {
+            assert_eq!(inst.step(t, h), Status::fmi2OK, "{:?}", inst.messages());
+            t += h;
+        }
+        (inst.integer("internal_steps"), inst.real("y"))
+    };
+    let (_, y0) = run(0.0);
+    for start in [1e3, 3e4, 1e5] {
+        let (steps, y) = run(start);
+        assert_eq!(steps, 10 * n, "start {start} s");
+        // The host's step lengths differ from h by the round-off of t at `start` (at most
+        // 1.5e-11 s of 4e-5 s at 1e5 s): the motion agrees to well within 1e-6.
+        assert!(
+            (y - y0).abs() <= 1e-6 * y0.abs(),
+            "start {start} s: y {y} vs {y0}"
+        );
+    }
+}
