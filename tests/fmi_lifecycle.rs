@@ -266,3 +266,101 @@ fn communication_points_far_from_time_zero_take_whole_internal_steps() {
         );
     }
 }
+
+/// Every kind of output at scales, inputs and initial conditions other than the defaults,
+/// against the Rust library run on the dimensionless parameters worked out by hand from
+/// MODEL.md §6 (not with the crate's `Scales`): c = 20 µm, B = 20 mm, p_a = 2 bar,
+/// ν = 1 kHz, d = 50 mm, speed_ref = 8000 rad/s. Then a unit force is p_a·B·d = 200 N, a
+/// unit velocity c·ν = 0.02 m/s, a unit time 1 ms; the loads (25, 500) N are
+/// l = W·Γ/(d·p_a·B) = (5, 100), the speed 6000 rad/s is Λ = 19·6000/8000 = 14.25, and the
+/// initial state x0 = 1 µm, vy0 = 2 mm/s is x = 0.05, v = 0.1.
+#[test]
+fn outputs_at_other_scales_are_the_librarys_in_si() {
+    let fmu = Fmu::unpack("scales", 4, 21);
+    let inst = fmu.instantiate("scales", false);
+    for (name, value) in [
+        ("clearance_scale", 2e-5),
+        ("length_scale", 0.02),
+        ("ambient_pressure", 2e5),
+        ("frequency_scale", 1000.0),
+        ("axial_length", 0.05),
+        ("speed_ref", 8000.0),
+        ("x0", 1e-6),
+        ("vy0", 2e-3),
+        ("speed", 6000.0),
+        ("load_x", 25.0),
+        ("load_y", 500.0),
+    ] {
+        assert_eq!(inst.set_real(name, value), Status::fmi2OK, "{name}");
+    }
+    inst.initialize(0.0, None);
+    let (c, nu, pa, force_unit) = (2e-5, 1000.0, 2e5, 200.0);
+    let mut bearing = Bearing::new(Parameters {
+        load: [5.0, 100.0],
+        bearing_number: 14.25,
+        initial_position: [0.05, 0.0],
+        initial_velocity: [0.0, 0.1],
+        ..Parameters::default()
+    })
+    .unwrap();
+    let h = 1e-4;
+    for k in 0..10 {
+        assert_eq!(
+            inst.step(k as f64 * h, h),
+            Status::fmi2OK,
+            "{:?}",
+            inst.messages()
+        );
+        bearing.advance_to((k + 1) as f64 * h * nu).unwrap();
+    }
+    // 1 ms is 1.0 in units of 1/ν: 500 internal steps of dt = 0.002.
+    assert_eq!(inst.integer("internal_steps"), 500);
+    assert_eq!(bearing.steps(), 500);
+    // Agreement to 1e-9 of each quantity's scale (the two runs' step lengths differ by
+    // round-off of the time conversion only).
+    let check = |name: &str, expected: f64, scale: f64| {
+        let got = inst.real(name);
+        assert!(
+            (got - expected).abs() <= 1e-9 * scale,
+            "{name}: FMU {got}, library in SI {expected}"
+        );
+    };
+    let shaft = bearing.shaft();
+    check("x", c * shaft.x, c);
+    check("y", c * shaft.y, c);
+    check("vx", c * nu * shaft.u, c * nu);
+    check("vy", c * nu * shaft.v, c * nu);
+    let force = bearing.film_force();
+    check("force_x", force_unit * force[0], 500.0);
+    check("force_y", force_unit * force[1], 500.0);
+    let min = bearing.min_film();
+    check("min_film", c * min.value, c);
+    check("min_film_angle", min.angle, 1.0);
+    assert_eq!(inst.integer("min_film_shell"), min.shell as i32 + 1);
+    for i in 0..4 {
+        let shell = bearing.shell(i);
+        let name = |what: &str| format!("shell[{}].{what}", i + 1);
+        let [fx, fy] = shell.film_force();
+        check(&name("force_x"), force_unit * fx, 500.0);
+        check(&name("force_y"), force_unit * fy, 500.0);
+        check(&name("min_film"), c * shell.min_film().value, c);
+        let f = shell.forces();
+        for (what, value) in [("f0", f.f0), ("f1", f.f1), ("f2", f.f2), ("f3", f.f3)] {
+            check(&name(what), force_unit * value, 500.0);
+        }
+        check(&name("spring_gap"), c * shell.spring_gap(), c);
+        check(&name("shell_gap"), c * shell.shell_gap(), c);
+        assert_eq!(
+            inst.boolean(&name("spring_contact")),
+            shell.spring_contact()
+        );
+        assert_eq!(inst.boolean(&name("shell_contact")), shell.shell_contact());
+        // Stations evenly spaced from x = 0 to x = R = 3.
+        for k in [1usize, 8, 21] {
+            let x = 3.0 * (k - 1) as f64 / 20.0;
+            check(&name(&format!("p[{k}]")), pa * shell.pressure_at(x), pa);
+            check(&name(&format!("h[{k}]")), c * shell.film_at(x), c);
+            check(&name(&format!("angle[{k}]")), shell.angle_at(x), 1.0);
+        }
+    }
+}
