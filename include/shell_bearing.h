@@ -189,11 +189,12 @@ fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate);
 // `c` from fmi2Instantiate.
 fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate);
 
-// `fmi2FreeFMUstate` (§2.1.8): frees a state and sets `*FMUstate` to null; a null
-// `*FMUstate` is ignored.
+// `fmi2FreeFMUstate` (§2.1.8): frees a state and sets `*FMUstate` to null. "If a null
+// pointer is provided, the call is ignored": a null `FMUstate` or a null `*FMUstate` gives
+// fmi2OK and changes nothing.
 //
 // # Safety
-// `c` from fmi2Instantiate; `FMUstate` a valid pointer.
+// `c` from fmi2Instantiate; `FMUstate` null or a valid pointer.
 fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate);
 
 // `fmi2SerializedFMUstateSize` (§2.1.8).

@@ -356,12 +356,18 @@ fn null_pointers_are_named() {
             &["`serializedState`"],
         );
         recover(&inst);
-        assert_error(
-            &inst,
-            (a.fmi2FreeFMUstate)(inst.c, null_mut()),
-            &["`FMUstate`"],
+        // "If a null pointer is provided, the call is ignored" (FMI 2.0.4 §2.1.8), whether
+        // it is `FMUstate` or `*FMUstate`: fmi2OK, no message, and the instance stays usable.
+        inst.clear_log();
+        assert_eq!((a.fmi2FreeFMUstate)(inst.c, null_mut()), Status::fmi2OK);
+        let mut none: fmi2FMUstate = null_mut();
+        assert_eq!((a.fmi2FreeFMUstate)(inst.c, &mut none), Status::fmi2OK);
+        assert!(inst.last_problem().is_none(), "{:?}", inst.messages());
+        // Still Instantiated (after the recover above), not in the error state.
+        assert_eq!(
+            (a.fmi2SetupExperiment)(inst.c, 0, 0.0, 0.0, 0, 0.0),
+            Status::fmi2OK
         );
-        recover(&inst);
         assert_error(
             &inst,
             (a.fmi2SetDebugLogging)(inst.c, 1, 2, null()),

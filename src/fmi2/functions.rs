@@ -605,11 +605,12 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
     }
 }
 
-/// `fmi2FreeFMUstate` (§2.1.8): frees a state and sets `*FMUstate` to null; a null
-/// `*FMUstate` is ignored.
+/// `fmi2FreeFMUstate` (§2.1.8): frees a state and sets `*FMUstate` to null. "If a null
+/// pointer is provided, the call is ignored": a null `FMUstate` or a null `*FMUstate` gives
+/// fmi2OK and changes nothing.
 ///
 /// # Safety
-/// `c` from fmi2Instantiate; `FMUstate` a valid pointer.
+/// `c` from fmi2Instantiate; `FMUstate` null or a valid pointer.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
@@ -618,6 +619,9 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     // SAFETY: forwarded contract.
     unsafe {
         with_instance(c, "fmi2FreeFMUstate", mask::ANY, |inst| {
+            if FMUstate.is_null() {
+                return ok();
+            }
             let slot = out(FMUstate, "FMUstate")?;
             if slot.is_null() {
                 return ok();
