@@ -104,6 +104,57 @@ fn a_null_instance_is_refused_by_every_function() {
     assert!(st.is_null());
 }
 
+/// A host without a logger (a null `logger` in its callbacks) gets the same statuses, and
+/// nothing is called through the null pointer: not when instantiation fails, not on wrong
+/// calls, not on a discarded step, with every category switched on.
+#[test]
+fn a_null_logger_is_never_called() {
+    let fmu = Fmu::unpack("no-logger", 4, 21);
+    let a = &fmu.api;
+    let log = Log::default();
+    let cb = fmi2CallbackFunctions {
+        logger: None,
+        ..callbacks(&log)
+    };
+    let name = CString::new("silent").unwrap();
+    let wrong_guid = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
+    unsafe {
+        let c = (a.fmi2Instantiate)(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            wrong_guid.as_ptr(),
+            fmu.resources.as_ptr(),
+            &cb,
+            FMI2_FALSE,
+            FMI2_TRUE,
+        );
+        assert!(c.is_null());
+        let c = (a.fmi2Instantiate)(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            fmu.guid.as_ptr(),
+            fmu.resources.as_ptr(),
+            &cb,
+            FMI2_FALSE,
+            FMI2_TRUE,
+        );
+        assert!(!c.is_null());
+        assert_eq!((a.fmi2DoStep)(c, 0.0, 1e-4, FMI2_TRUE), Status::fmi2Error);
+        assert_eq!((a.fmi2Reset)(c), Status::fmi2OK);
+        let load_y = fmu.vr("load_y");
+        assert_eq!((a.fmi2SetReal)(c, &load_y, 1, &1e4), Status::fmi2OK);
+        assert_eq!(
+            (a.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0),
+            Status::fmi2OK
+        );
+        assert_eq!((a.fmi2EnterInitializationMode)(c), Status::fmi2OK);
+        assert_eq!((a.fmi2ExitInitializationMode)(c), Status::fmi2OK);
+        assert_eq!((a.fmi2DoStep)(c, 0.0, 0.08, FMI2_TRUE), Status::fmi2Discard);
+        (a.fmi2FreeInstance)(c);
+    }
+    assert!(log.lock().unwrap().is_empty());
+}
+
 /// fmi2Instantiate returns null and says why for every bad argument.
 #[test]
 fn bad_instantiation_arguments_return_null_with_a_reason() {
