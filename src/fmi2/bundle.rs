@@ -104,15 +104,15 @@ impl BundleSize {
 /// A plain absolute path is accepted too, as some hosts pass one.
 pub fn path_of_file_uri(uri: &str) -> Result<PathBuf, String> {
     let rest = if let Some(rest) = uri.strip_prefix("file://") {
-        if let Some(rest) = rest.strip_prefix("localhost") {
-            rest
-        } else if rest.starts_with('/') {
-            rest
-        } else {
+        // The authority runs to the next '/': empty or `localhost` (any case, RFC 8089).
+        let (host, path) = rest.split_at(rest.find('/').unwrap_or(rest.len()));
+        if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) || path.is_empty() {
             return Err(format!(
-                "resource location `{uri}` names a remote host; only local file: URIs are read"
+                "resource location `{uri}` names a remote host or no path; only local file: \
+                 URIs with an absolute path are read"
             ));
         }
+        path
     } else if let Some(rest) = uri.strip_prefix("file:") {
         rest
     } else if uri.starts_with('/') {
@@ -219,6 +219,15 @@ mod tests {
         }
         assert!(path_of_file_uri("http://x/y").is_err());
         assert!(path_of_file_uri("file://server/share").is_err());
+        // `localhost` is the whole authority, in any case; a host that merely starts with it
+        // is another host.
+        assert_eq!(
+            path_of_file_uri("file://LOCALHOST/tmp/r"),
+            Ok(PathBuf::from("/tmp/r"))
+        );
+        assert!(path_of_file_uri("file://localhost.example.org/tmp/r").is_err());
+        assert!(path_of_file_uri("file://localhostfoo/r").is_err());
+        assert!(path_of_file_uri("file://localhost").is_err());
         assert!(path_of_file_uri("file:///bad%zz").is_err());
         let p = Path::new("/tmp/odd dir/100%/r");
         assert_eq!(path_of_file_uri(&file_uri_of_path(p)), Ok(p.to_path_buf()));
