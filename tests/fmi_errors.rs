@@ -588,6 +588,19 @@ fn assert_discard(inst: &Instance, t: f64, h: f64) -> f64 {
     );
     let reached = inst.last_successful_time();
     assert!(reached >= t && reached < t + h, "{reached}");
+    // The message gives the time of the state kept, and the start of the internal step that
+    // failed, which is no later (the failed step may have been cut and its first parts
+    // accepted; the film did not collapse at that start).
+    let number_after = |text: &str| -> f64 {
+        let at = record.message.find(text).unwrap_or_else(|| {
+            panic!("{text:?} not in {:?}", record.message);
+        });
+        let rest = &record.message[at + text.len()..];
+        rest[..rest.find(' ').unwrap()].parse().unwrap()
+    };
+    assert_eq!(number_after("the state of "), reached);
+    let began = number_after("in the internal step that began at t = ");
+    assert!(t <= began && began <= reached, "{began} vs {reached}");
     assert!(inst.terminated());
     // The outputs of the last good state stay readable, and are finite.
     for v in inst.reals(&["x", "y", "force_y", "min_film"]) {

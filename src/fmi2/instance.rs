@@ -922,7 +922,10 @@ fn parameter_failure(e: &ParameterError) -> Failure {
     }
 }
 
-/// A [`StepError`] in SI time and the FMU's numbering (shells from 1).
+/// A [`StepError`] in SI time and the FMU's numbering (shells from 1). The error's `time` is
+/// where the failed internal step began; that step may have been cut and its first parts
+/// accepted (the state kept is then later), so the text says "in the internal step that
+/// began at", never "at".
 fn describe_step_error(e: &StepError, scales: &Scales, start: f64) -> String {
     let t = |time: f64| start + scales.time_to_si(time);
     match e {
@@ -935,21 +938,23 @@ fn describe_step_error(e: &StepError, scales: &Scales, start: f64) -> String {
             iterations,
             reason,
         } => format!(
-            "Newton's method did not converge at t = {} s even with the step cut to {} s \
-             ({iterations} iterations: {reason})",
+            "Newton's method did not converge in the internal step that began at t = {} s, \
+             even with the step cut to {} s ({iterations} iterations: {reason})",
             t(*time),
             scales.time_to_si(*dt)
         ),
         StepError::NoFeasibleContacts { time, dt } => format!(
-            "no contact modes satisfy every inequality at t = {} s (smallest step {} s)",
+            "no contact modes satisfy every inequality in the internal step that began at \
+             t = {} s (smallest step {} s)",
             t(*time),
             scales.time_to_si(*dt)
         ),
         StepError::FilmCollapsed { time, shell, x } => format!(
-            "the film collapsed at t = {} s on shell {} at x = {x} (the journal touches the \
-             shell; the load may be beyond the bearing's capacity or the speed too low)",
-            t(*time),
-            shell + 1
+            "the film collapsed on shell {} at x = {x} in the internal step that began at \
+             t = {} s (the journal touches the shell; the load may be beyond the bearing's \
+             capacity or the speed too low)",
+            shell + 1,
+            t(*time)
         ),
     }
 }
