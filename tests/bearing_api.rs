@@ -25,6 +25,22 @@ fn advance_to_lands_exactly_with_a_shortened_last_step() {
 }
 
 #[test]
+fn a_coarser_clock_takes_its_round_off_for_no_step() {
+    // 0.02 + 3e-11: ten steps and a remainder of 3e-11, above the bearing's own round-off
+    // (1e-9·Δt = 2e-12) but below a host clock's resolution of 1e-10.
+    let target = 0.02 + 3e-11;
+    let mut fine = paper();
+    fine.advance_to(target).unwrap();
+    assert_eq!(fine.steps(), 11, "a sliver step of 3e-11 after ten steps");
+    let mut coarse = paper();
+    coarse.advance_to_within(target, 1e-10).unwrap();
+    assert_eq!(coarse.steps(), 10);
+    assert_eq!(coarse.time(), target);
+    // The last step took the remainder with it: 0.002 + 3e-11.
+    assert!((coarse.last_step().dt - (0.002 + 3e-11)).abs() < 1e-15);
+}
+
+#[test]
 fn shaft_obeys_the_discrete_newton_law_at_every_step() {
     // Eqs. (16)-(17) with the θ-weight: v' − v = Δt(l + Γ(θF' + (1−θ)F)) and
     // y' − y = Δt(θv' + (1−θ)v), with F the film force the bearing reports.

@@ -331,31 +331,52 @@ impl Bearing {
         }
     }
 
-    /// Steps of `time_step` up to `time`, the last one shortened to land on it exactly.
-    /// Returns the report of the last step (a default report if `time` is not ahead).
+    /// Steps of `time_step` up to `time`, the last one shortened (or, by round-off,
+    /// lengthened) to land on it exactly. A remainder within the clock's round-off
+    /// (1e-9·Δt, or 16 ulps of the time far from t = 0) is not stepped: the time is set to
+    /// `time`. Returns the report of the last step (a default report if `time` is not
+    /// ahead).
     pub fn advance_to(&mut self, time: f64) -> Result<StepReport, StepError> {
+        self.advance_to_within(time, 0.0)
+    }
+
+    /// [`Bearing::advance_to`] for a caller whose clock is coarser than the bearing's:
+    /// remainders up to `resolution` (dimensionless time) count as round-off too. The FMI
+    /// layer passes the resolution of the host's SI times.
+    pub fn advance_to_within(
+        &mut self,
+        time: f64,
+        resolution: f64,
+    ) -> Result<StepReport, StepError> {
         if !time.is_finite() {
             return Err(StepError::InvalidStep {
                 dt: time - self.time,
             });
         }
         let dt = self.disc.params.time_step;
+        let round_off = (1e-9 * dt)
+            .max(16.0 * f64::EPSILON * time.abs().max(self.time.abs()))
+            .max(if resolution.is_finite() {
+                resolution
+            } else {
+                0.0
+            });
         let mut last = StepReport::default();
-        // A remainder below this is round-off of the caller's time arithmetic, not a step.
-        let negligible = 1e-9 * dt;
-        while time - self.time > negligible {
+        loop {
             let remaining = time - self.time;
-            if remaining <= dt * (1.0 + 1e-9) {
+            if remaining <= round_off {
+                if remaining > 0.0 {
+                    self.time = time;
+                }
+                return Ok(last);
+            }
+            if remaining <= dt + round_off {
                 last = self.step_by(remaining)?;
                 self.time = time;
-            } else {
-                last = self.step_by(dt)?;
+                return Ok(last);
             }
+            last = self.step_by(dt)?;
         }
-        if self.time < time {
-            self.time = time;
-        }
-        Ok(last)
     }
 
     /// Shaft position and velocity.

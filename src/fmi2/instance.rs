@@ -7,7 +7,7 @@
 
 use std::ffi::CString;
 
-use crate::bearing::{Bearing, StepError, StepReport};
+use crate::bearing::{Bearing, StepError};
 use crate::model::scales::Scales;
 use crate::model::{ParameterError, Parameters, SolverControls};
 
@@ -658,11 +658,7 @@ impl Instance {
                 .map_err(|e| parameter_failure(&e))?;
             contact_changes_before = bearing.contact_changes();
             let resolution = clock_resolution(target, start_time, &scales);
-            advance(
-                bearing,
-                scales.time_from_si(target - start_time),
-                resolution,
-            )
+            bearing.advance_to_within(scales.time_from_si(target - start_time), resolution)
         };
         self.outputs = None;
         let bearing = self.sim.bearing.as_ref().expect("built at initialisation");
@@ -841,39 +837,12 @@ impl Instance {
 /// The resolution of the bearing's (dimensionless) clock at the communication point `target`
 /// \[s\]: a few ulps of the SI times the host passes, in units of 1/ν. At 1000 s an ulp is
 /// 1.1e-13 s, 5.7e-11 in units of 1/ν at 500 Hz: far more than the 1e-9·dt (2e-12) that
-/// [`Bearing::advance_to`] takes for round-off.
+/// [`Bearing::advance_to`] takes for round-off near t = 0, and when the run starts late
+/// (start time 1000 s) the bearing's own clock is still small. Passed to
+/// [`Bearing::advance_to_within`], so that no communication step ends with a sliver of an
+/// internal step.
 fn clock_resolution(target: f64, start_time: f64, scales: &Scales) -> f64 {
     16.0 * f64::EPSILON * scales.time_from_si(target.abs() + start_time.abs())
-}
-
-/// Advances `bearing` to the dimensionless time `target` by internal steps of `dt`, the last
-/// shortened to land on `target` (INTERFACE.md), taking a remainder below `resolution` (the
-/// round-off of the clocks, see [`clock_resolution`]) for no step at all.
-///
-/// This is [`Bearing::advance_to`] with a tolerance that grows with the time: far from time
-/// zero the host's times and the bearing's clock differ from a whole number of internal steps
-/// by more than the 1e-9·dt that `advance_to` allows, and it would end every communication
-/// step with an extra internal step of a few ulps (a Newton solve with dt ≈ 1e-10). Near
-/// time zero the two take the same steps, bit for bit.
-fn advance(bearing: &mut Bearing, target: f64, resolution: f64) -> Result<StepReport, StepError> {
-    let dt = bearing.parameters().time_step;
-    let tolerance = resolution.max(1e-9 * dt);
-    let mut last = StepReport::default();
-    loop {
-        let remaining = target - bearing.time();
-        if remaining <= tolerance {
-            return Ok(last);
-        }
-        if remaining <= dt * (1.0 + 1e-9) {
-            // One step, landing exactly on `target`.
-            return bearing.advance_to(target);
-        }
-        if remaining <= dt + tolerance {
-            // One step a hair longer than dt: the excess is round-off of the clocks.
-            return bearing.step_by(remaining);
-        }
-        last = bearing.step_by(dt)?;
-    }
 }
 
 /// The per-shell values behind the `shell[i].…` outputs (dimensionless).
