@@ -482,7 +482,7 @@ fn unknown_and_mistyped_value_references_are_named() {
         assert_error(
             &inst,
             (a.fmi2GetInteger)(inst.c, &x, 1, &mut i),
-            &["`x`", "not a Integer"],
+            &["`x`", "not an Integer"],
         );
         restart(&inst);
         assert_error(
@@ -625,6 +625,22 @@ fn a_load_far_beyond_capacity_is_discarded_with_the_reason() {
     unsafe {
         assert_eq!((fmu.api.fmi2Reset)(inst.c), Status::fmi2OK);
     }
+}
+
+#[test]
+fn discard_reasons_are_logged_even_with_logging_switched_off() {
+    let fmu = Fmu::unpack("quietdiscard", 4, 21);
+    let inst = fmu.instantiate("quietdiscard", false);
+    assert_eq!(inst.set_real("speed", 0.0), Status::fmi2OK);
+    inst.initialize(0.0, None);
+    unsafe {
+        assert_eq!(
+            (fmu.api.fmi2SetDebugLogging)(inst.c, 0, 0, null()),
+            Status::fmi2OK
+        );
+    }
+    // assert_discard checks the logStatusDiscard record and its reason.
+    assert_discard(&inst, 0.0, 0.001);
 }
 
 #[test]

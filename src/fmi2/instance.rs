@@ -120,7 +120,7 @@ impl Phase {
 pub enum Category {
     /// logStatusError (always on).
     Error = 0,
-    /// logStatusDiscard.
+    /// logStatusDiscard (always on).
     Discard = 1,
     /// logStatusWarning.
     Warning = 2,
@@ -348,7 +348,10 @@ impl Instance {
                 self.categories[i] = on;
             }
         }
+        // Errors, and the reasons a step was discarded (INTERFACE.md: a discard comes "with
+        // a logged reason"), cannot be switched off.
         self.categories[Category::Error as usize] = true;
+        self.categories[Category::Discard as usize] = true;
         Ok(fmi2Status::fmi2OK)
     }
 
@@ -542,9 +545,13 @@ impl Instance {
             )));
         };
         if v.var_type != var_type {
+            let article = |t: VarType| if t == VarType::Integer { "an" } else { "a" };
             return Err(Failure::error(format!(
-                "value reference {vr} is `{}`, a {:?}, not a {var_type:?}",
-                v.name, v.var_type
+                "value reference {vr} is `{}`, {} {:?}, not {} {var_type:?}",
+                v.name,
+                article(v.var_type),
+                v.var_type,
+                article(var_type)
             )));
         }
         Ok(v)
@@ -986,7 +993,7 @@ mod tests {
         let e = inst.set(&[99_999], &[Scalar::Real(1.0)]).unwrap_err();
         assert!(e.message.contains("value reference 99999"), "{}", e.message);
         let e = inst.set(&[lambda], &[Scalar::Integer(1)]).unwrap_err();
-        assert!(e.message.contains("not a Integer"), "{}", e.message);
+        assert!(e.message.contains("not an Integer"), "{}", e.message);
         inst.set_phase(Phase::StepComplete);
         let e = inst.set(&[lambda], &[Scalar::Real(1.0)]).unwrap_err();
         assert!(e.message.contains("fixed parameter"), "{}", e.message);

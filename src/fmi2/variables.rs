@@ -393,7 +393,7 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ),
     (
         "logStatusDiscard",
-        "Steps that could not be completed, and why",
+        "Steps that could not be completed, and why (always on)",
     ),
     ("logStatusWarning", "Warnings"),
     (
