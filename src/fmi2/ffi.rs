@@ -200,22 +200,10 @@ pub unsafe fn string<'a>(ptr: fmi2String, name: &str) -> Result<&'a str, Failure
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::instance::{Failure, mask};
-    use crate::fmi2::model_description::guid;
-    use crate::fmi2::types::fmi2CallbackFunctions;
-    use crate::fmi2::variables::VariableTable;
+    use crate::fmi2::instance::{Failure, mask, test_instance};
 
     fn instance() -> fmi2Component {
-        let callbacks = fmi2CallbackFunctions {
-            logger: None,
-            allocate_memory: None,
-            free_memory: None,
-            step_finished: None,
-            component_environment: std::ptr::null_mut(),
-        };
-        let table = VariableTable::new(4, 21);
-        let guid = guid(&table);
-        Box::into_raw(Box::new(Instance::new("t", callbacks, false, table, guid))).cast()
+        Box::into_raw(Box::new(test_instance())).cast()
     }
 
     fn free(c: fmi2Component) {

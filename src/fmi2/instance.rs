@@ -935,21 +935,27 @@ fn describe_step_error(e: &StepError, scales: &Scales, start: f64) -> String {
     }
 }
 
+/// An instance of the default bundle with no logger, for the unit tests of this layer.
+#[cfg(test)]
+pub(crate) fn test_instance() -> Instance {
+    let callbacks = fmi2CallbackFunctions {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: std::ptr::null_mut(),
+    };
+    let table = VariableTable::new(4, 21);
+    let guid = super::model_description::guid(&table);
+    Instance::new("test", callbacks, false, table, guid)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn instance() -> Instance {
-        let callbacks = fmi2CallbackFunctions {
-            logger: None,
-            allocate_memory: None,
-            free_memory: None,
-            step_finished: None,
-            component_environment: std::ptr::null_mut(),
-        };
-        let table = VariableTable::new(4, 21);
-        let guid = super::super::model_description::guid(&table);
-        Instance::new("test", callbacks, false, table, guid)
+        test_instance()
     }
 
     #[test]
