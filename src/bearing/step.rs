@@ -42,6 +42,9 @@ pub(super) struct Workspace {
     update: Vec<f64>,
     trial: Vec<f64>,
     old: OldLevel,
+    /// The contact modes of the active-set loop, and the sets it has tried (by key).
+    modes: ContactModes,
+    tried: Vec<u128>,
     profile: Option<SolverProfile>,
 }
 
@@ -58,6 +61,8 @@ impl Workspace {
                 divergence: Vec::new(),
                 force: [0.0; 2],
             },
+            modes: ContactModes::all_closed(disc.layout.shells),
+            tried: Vec::new(),
             profile: None,
         }
     }
@@ -333,8 +338,11 @@ impl Bearing {
                 0.0
             },
         };
-        let mut modes = self.modes.clone();
-        let mut tried: Vec<ContactModes> = Vec::new();
+        // Storage of the workspace, so that a step does not allocate.
+        let mut modes = std::mem::take(&mut work.modes);
+        modes.copy_from(&self.modes);
+        let mut tried = std::mem::take(&mut work.tried);
+        tried.clear();
         let result = loop {
             if tried.len() == controls.max_active_set_passes {
                 break Err(Failure::Infeasible { dt });
@@ -374,7 +382,7 @@ impl Bearing {
                     });
                 }
             }
-            tried.push(modes.clone());
+            tried.push(modes.key());
             if !switch_infeasible(&self.disc, &trial, controls.contact_tolerance, &mut modes) {
                 let changes = modes.changes_from(&self.modes);
                 let previous = std::mem::replace(&mut self.state, trial);
@@ -390,7 +398,7 @@ impl Bearing {
                         dt,
                     },
                 );
-                self.modes = modes;
+                std::mem::swap(&mut self.modes, &mut modes);
                 self.time += dt;
                 self.steps += 1;
                 self.contact_changes += changes as u64;
@@ -398,10 +406,12 @@ impl Bearing {
                 break Ok(());
             }
             work.trial = trial;
-            if tried.contains(&modes) {
+            if tried.contains(&modes.key()) {
                 break Err(Failure::Infeasible { dt });
             }
         };
+        work.modes = modes;
+        work.tried = tried;
         self.work = work;
         result
     }
@@ -469,6 +479,8 @@ impl Workspace {
                 divergence: Vec::new(),
                 force: [0.0; 2],
             },
+            modes: ContactModes::default(),
+            tried: Vec::new(),
             profile: None,
         }
     }

@@ -19,7 +19,7 @@ use super::reynolds::{FilmVar, ReynoldsStep};
 use crate::numerics::{BorderRow, BorderedSystem, Coupling};
 
 /// Which contacts are closed (touching) during a step: the active set.
-#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, PartialEq, Eq, Hash, Default)]
 pub struct ContactModes {
     /// `spring[i]`: spring i touches shell i (g₁ = 0); otherwise f₁ = 0.
     pub spring: Vec<bool>,
@@ -34,6 +34,24 @@ impl ContactModes {
             spring: vec![true; shells],
             shell: vec![true; shells],
         }
+    }
+
+    /// Makes `self` equal to `other`, reusing its storage.
+    pub fn copy_from(&mut self, other: &ContactModes) {
+        self.spring.clone_from(&other.spring);
+        self.shell.clone_from(&other.shell);
+    }
+
+    /// The modes as one number, bit i for spring i and bit 64 + i for shell i (N ≤ 64, as
+    /// the parameters require): the active-set loop remembers the sets it tried by these.
+    pub fn key(&self) -> u128 {
+        let bits = |modes: &[bool]| {
+            modes
+                .iter()
+                .enumerate()
+                .fold(0u128, |k, (i, &closed)| k | (u128::from(closed) << i))
+        };
+        bits(&self.spring) | (bits(&self.shell) << 64)
     }
 
     /// How many modes differ from `other`.
@@ -532,5 +550,34 @@ impl Discretisation {
         q[(s(ShaftVar::X), s(ShaftVar::U))] = -theta * inputs.dt;
         q[(s(ShaftVar::Y), s(ShaftVar::Y))] = 1.0;
         q[(s(ShaftVar::Y), s(ShaftVar::V))] = -theta * inputs.dt;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mode_keys_tell_every_set_apart() {
+        // All 4^3 = 64 sets of a 3-shell bearing have different keys.
+        let mut keys = std::collections::HashSet::new();
+        for bits in 0u32..64 {
+            let modes = ContactModes {
+                spring: (0..3).map(|i| bits & (1 << i) != 0).collect(),
+                shell: (0..3).map(|i| bits & (1 << (i + 3)) != 0).collect(),
+            };
+            assert!(keys.insert(modes.key()), "{modes:?}");
+        }
+        // And 64 shells fit: the last spring and the last shell have bits of their own.
+        let mut wide = ContactModes {
+            spring: vec![false; 64],
+            shell: vec![false; 64],
+        };
+        wide.spring[63] = true;
+        let spring = wide.key();
+        wide.spring[63] = false;
+        wide.shell[63] = true;
+        assert_ne!(spring, wide.key());
+        assert_ne!(spring, 0);
     }
 }
