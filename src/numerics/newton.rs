@@ -117,6 +117,22 @@ pub fn scaled_norm(x: &[f64], dx: &[f64]) -> f64 {
         })
 }
 
+/// Forms and factors the Jacobian at `x`, counting it; on failure the outcome to return.
+fn renew<S: NewtonSystem>(
+    system: &mut S,
+    x: &[f64],
+    iterations: usize,
+    linearisations: &mut usize,
+) -> Result<(), NewtonOutcome<S::Error>> {
+    system.linearise(x).map_err(|error| NewtonOutcome::Failed {
+        iterations,
+        linearisations: *linearisations,
+        error,
+    })?;
+    *linearisations += 1;
+    Ok(())
+}
+
 /// Newton's method from the initial guess in `x`, which holds the last iterate on return.
 /// `dx` is work space of the same length. With `reuse` the system's current factorisation
 /// (from an earlier solve) is tried first; it is renewed at the current iterate as soon as
@@ -136,14 +152,9 @@ pub fn solve<S: NewtonSystem>(
     // Whether the factorisation in use was formed during this solve.
     let mut fresh = !reuse;
     if fresh {
-        if let Err(error) = system.linearise(x) {
-            return NewtonOutcome::Failed {
-                iterations: 0,
-                linearisations,
-                error,
-            };
+        if let Err(outcome) = renew(system, x, 0, &mut linearisations) {
+            return outcome;
         }
-        linearisations += 1;
     }
     // f64::MAX, not ∞: max_rate·previous must be 0 for full Newton, not NaN.
     let mut previous = f64::MAX;
@@ -187,14 +198,9 @@ pub fn solve<S: NewtonSystem>(
         if !fresh && (wild || slow) {
             // The carried-over Jacobian does not serve: renew it at this iterate and compute
             // the update again (the rejected one is not applied).
-            if let Err(error) = system.linearise(x) {
-                return NewtonOutcome::Failed {
-                    iterations: iteration,
-                    linearisations,
-                    error,
-                };
+            if let Err(outcome) = renew(system, x, iteration, &mut linearisations) {
+                return outcome;
             }
-            linearisations += 1;
             fresh = true;
             previous = f64::MAX;
             continue;
@@ -229,14 +235,9 @@ pub fn solve<S: NewtonSystem>(
         if slow {
             // Contracting too slowly even with a Jacobian of this solve (always, for full
             // Newton): renew it at the new iterate.
-            if let Err(error) = system.linearise(x) {
-                return NewtonOutcome::Failed {
-                    iterations: iteration,
-                    linearisations,
-                    error,
-                };
+            if let Err(outcome) = renew(system, x, iteration, &mut linearisations) {
+                return outcome;
             }
-            linearisations += 1;
         }
         previous = update;
     }
