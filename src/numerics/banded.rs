@@ -340,6 +340,13 @@ impl<T: Scalar> BandLu<T> {
 /// Lanes of [`Interleaved`]: the four shells of the paper's bearing side by side.
 pub const LANES: usize = 4;
 
+/// The lower bandwidth and the reach of U (kl + ku) that [`Interleaved`] runs by
+/// fixed-length kernels: the bearing's blocks, (5, 7) (docs/model.md §5.5). Other shapes take
+/// the general loops, with the same arithmetic.
+const FIXED_LOWER: usize = 5;
+/// See [`FIXED_LOWER`].
+const FIXED_REACH: usize = 12;
+
 /// The LU factorisations of [`LANES`] band matrices of one shape, stored entry by entry side
 /// by side, so that their eliminations and substitutions run in step, one operation for all
 /// the lanes (which the compiler turns into vector instructions), each lane with its own
@@ -389,11 +396,13 @@ impl<T: Scalar> Interleaved<T> {
     ) -> Result<(), (usize, SingularMatrix)> {
         let (n, kl, ku, ld) = (self.n, self.kl, self.ku, self.ld);
         let kv = kl + ku;
-        for (lane, a) in matrices.iter().enumerate() {
+        for a in &matrices {
             assert_eq!((a.n, a.kl, a.ku), (n, kl, ku), "a matrix of another shape");
-            for (target, &v) in self.data.iter_mut().zip(&a.data) {
-                target[lane] = v;
-            }
+        }
+        // Entry by entry, each written whole.
+        let [a0, a1, a2, a3] = matrices.map(|a| &a.data[..]);
+        for (i, target) in self.data.iter_mut().enumerate() {
+            *target = [a0[i], a1[i], a2[i], a3[i]];
         }
         let data = &mut self.data;
         // The fill rows above the original band start as zero.
@@ -405,6 +414,17 @@ impl<T: Scalar> Interleaved<T> {
         for k in 0..n {
             let km = kl.min(n - 1 - k);
             let col = at(k, k);
+            if kl == FIXED_LOWER && km == FIXED_LOWER {
+                // The bearing's blocks: interchange and update fused, in fixed lengths.
+                let offsets = pivot_offsets::<T, FIXED_LOWER>(&data[col..=col + FIXED_LOWER], k)?;
+                for (lane, &p) in offsets.iter().enumerate() {
+                    self.pivots[k][lane] = k + p;
+                    ju[lane] = ju[lane].max((k + ku + p).min(n - 1));
+                }
+                let last = ju.iter().copied().max().unwrap_or(k);
+                eliminate_fixed::<T, FIXED_LOWER>(data, offsets, k, last, ld, kv);
+                continue;
+            }
             for lane in 0..LANES {
                 let mut p = 0;
                 let mut best = data[col][lane].magnitude();
@@ -463,31 +483,77 @@ impl<T: Scalar> Interleaved<T> {
     /// Solves the LANES systems for `b`, the concatenation of their right-hand sides (lane
     /// by lane, n each), in place.
     pub fn solve(&mut self, b: &mut [T]) {
-        let (n, kl, ld) = (self.n, self.kl, self.ld);
-        let kv = kl + self.ku;
+        let n = self.n;
         assert_eq!(b.len(), LANES * n, "right-hand side has the wrong length");
-        let w = &mut self.work;
-        for (k, row) in w.iter_mut().enumerate() {
+        for (k, row) in self.work.iter_mut().enumerate() {
             for (lane, v) in row.iter_mut().enumerate() {
                 *v = b[lane * n + k];
             }
         }
-        for k in 0..n {
-            for (lane, &p) in self.pivots[k].iter().enumerate() {
-                if p != k {
-                    let t = w[k][lane];
-                    w[k][lane] = w[p][lane];
-                    w[p][lane] = t;
-                }
+        // The bearing's blocks by fixed-length kernels.
+        match (self.kl, self.kl + self.ku) {
+            (FIXED_LOWER, FIXED_REACH) => self.substitute::<FIXED_LOWER, FIXED_REACH>(),
+            _ => self.substitute::<0, 0>(),
+        }
+        for (k, row) in self.work.iter().enumerate() {
+            for (lane, v) in row.iter().enumerate() {
+                b[lane * n + k] = *v;
             }
-            let bk = w[k];
-            let reach = kl.min(n - 1 - k);
+        }
+    }
+
+    /// The forward and back substitutions on `work`. With `KL` = kl and `KV` = kl + ku the
+    /// rows whose reach is the whole band run in fixed-length arrays (which the compiler
+    /// unrolls lane by lane); `KV` = 0 runs every row by the general loop. The arithmetic is
+    /// the same either way.
+    #[inline(always)]
+    fn substitute<const KL: usize, const KV: usize>(&mut self) {
+        let (n, kl, ld) = (self.n, self.kl, self.ld);
+        let kv = kl + self.ku;
+        let fixed = KV != 0;
+        let w = &mut self.work;
+        for k in 0..n {
+            let pivots = self.pivots[k];
             let col = k * ld + kv;
-            axpy_lanes(
-                &mut w[k + 1..=k + reach],
-                &self.data[col + 1..=col + reach],
-                &bk,
-            );
+            if fixed && k + KL < n {
+                // The interchanges with every row written whole (each lane's row read,
+                // changed in one entry in registers and stored), so that the loads after
+                // them are forwarded from the stores.
+                let old = w[k];
+                let mut bk = old;
+                for (lane, &p) in pivots.iter().enumerate() {
+                    bk[lane] = w[p][lane];
+                }
+                for (lane, &p) in pivots.iter().enumerate() {
+                    if p != k {
+                        let mut row = w[p];
+                        row[lane] = old[lane];
+                        w[p] = row;
+                    }
+                }
+                w[k] = bk;
+                let m: &[[T; LANES]; KL] = self.data[col + 1..col + 1 + KL]
+                    .try_into()
+                    .expect("KL entries");
+                let t: &mut [[T; LANES]; KL] =
+                    (&mut w[k + 1..k + 1 + KL]).try_into().expect("KL entries");
+                axpy_fixed(t, m, &bk);
+            } else {
+                for (lane, &p) in pivots.iter().enumerate() {
+                    if p != k {
+                        let t = w[k][lane];
+                        w[k][lane] = w[p][lane];
+                        w[p][lane] = t;
+                    }
+                }
+                let bk = w[k];
+                let reach = kl.min(n - 1 - k);
+                axpy_lanes(
+                    &mut w[k + 1..=k + reach],
+                    &self.data[col + 1..=col + reach],
+                    &bk,
+                );
+            }
         }
         for k in (0..n).rev() {
             let mut bk = w[k];
@@ -495,25 +561,139 @@ impl<T: Scalar> Interleaved<T> {
                 *v *= inverse;
             }
             w[k] = bk;
-            let reach = kv.min(k);
             let col = k * ld + kv;
-            axpy_lanes(&mut w[k - reach..k], &self.data[col - reach..col], &bk);
-        }
-        for (k, row) in w.iter().enumerate() {
-            for (lane, v) in row.iter().enumerate() {
-                b[lane * n + k] = *v;
+            if fixed && k >= KV {
+                let m: &[[T; LANES]; KV] = self.data[col - KV..col].try_into().expect("KV entries");
+                let t: &mut [[T; LANES]; KV] = (&mut w[k - KV..k]).try_into().expect("KV entries");
+                axpy_fixed(t, m, &bk);
+            } else {
+                let reach = kv.min(k);
+                axpy_lanes(&mut w[k - reach..k], &self.data[col - reach..col], &bk);
             }
         }
     }
+}
+
+/// The partial pivot of column k in each lane, as the offset (0..=KL) of its row below k,
+/// from the column's entries on and below the diagonal (`column`, KL + 1 of them): the first
+/// of the largest magnitudes, as [`BandLu`] chooses it.
+#[inline(always)]
+fn pivot_offsets<T: Scalar, const KL: usize>(
+    column: &[[T; LANES]],
+    k: usize,
+) -> Result<[usize; LANES], (usize, SingularMatrix)> {
+    let mut offsets = [0usize; LANES];
+    for (lane, offset) in offsets.iter_mut().enumerate() {
+        let mut best = column[0][lane].magnitude();
+        for (r, row) in column.iter().enumerate().take(KL + 1).skip(1) {
+            let v = row[lane].magnitude();
+            if v > best {
+                best = v;
+                *offset = r;
+            }
+        }
+        if best == 0.0 || !best.is_finite() {
+            return Err((lane, SingularMatrix { column: k }));
+        }
+    }
+    Ok(offsets)
+}
+
+/// Step k of the elimination with the full lower bandwidth `KL`, for columns k..=last: in
+/// each column the rows k and k + offset of each lane interchanged by selection in registers
+/// (every entry written whole, so that its next load is forwarded from the store), then, in
+/// column k, the multipliers scaled by the pivot's inverse, and in the columns after it the
+/// rank-one update. Columns past a lane's own reach hold zeros in both rows (interchanging
+/// them changes nothing), so that all lanes run over the same columns. The arithmetic is that
+/// of the general loop.
+#[inline(always)]
+fn eliminate_fixed<T: Scalar, const KL: usize>(
+    data: &mut [[T; LANES]],
+    offsets: [usize; LANES],
+    k: usize,
+    last: usize,
+    ld: usize,
+    kv: usize,
+) {
+    let at = |i: usize, j: usize| j * ld + kv + i - j;
+    // sel[r][lane]: row k + 1 + r is lane's pivot row.
+    let mut sel = [[false; LANES]; KL];
+    for (lane, &p) in offsets.iter().enumerate() {
+        for (r, row) in sel.iter_mut().enumerate() {
+            row[lane] = p == r + 1;
+        }
+    }
+    let mut multipliers = [[T::ZERO; LANES]; KL];
+    for j in k..=last {
+        let base = at(k, j);
+        let u = data[base];
+        let mut top = u;
+        for (lane, &p) in offsets.iter().enumerate() {
+            top[lane] = data[base + p][lane];
+        }
+        let rows: &mut [[T; LANES]; KL] = (&mut data[base + 1..base + 1 + KL])
+            .try_into()
+            .expect("KL entries");
+        for (row, sel) in rows.iter_mut().zip(&sel) {
+            let mut next = *row;
+            for lane in 0..LANES {
+                if sel[lane] {
+                    next[lane] = u[lane];
+                }
+            }
+            *row = next;
+        }
+        if j == k {
+            let mut inv = [T::ZERO; LANES];
+            for lane in 0..LANES {
+                inv[lane] = T::ONE / top[lane];
+            }
+            for row in rows.iter_mut() {
+                let mut m = *row;
+                for lane in 0..LANES {
+                    m[lane] *= inv[lane];
+                }
+                *row = m;
+            }
+            multipliers = *rows;
+        } else {
+            for (row, m) in rows.iter_mut().zip(&multipliers) {
+                *row = msub(*row, *m, top);
+            }
+        }
+        data[base] = top;
+    }
+}
+
+/// [`axpy_lanes`] over `R` rows known at compile time.
+#[inline(always)]
+fn axpy_fixed<T: Scalar, const R: usize>(
+    targets: &mut [[T; LANES]; R],
+    m: &[[T; LANES]; R],
+    b: &[T; LANES],
+) {
+    for (t, m) in targets.iter_mut().zip(m) {
+        *t = msub(*t, *m, *b);
+    }
+}
+
+/// t − m·b lane by lane, as one value (whole rows loaded and stored, which the compiler
+/// keeps in vector registers).
+#[inline(always)]
+fn msub<T: Scalar>(t: [T; LANES], m: [T; LANES], b: [T; LANES]) -> [T; LANES] {
+    [
+        t[0] - m[0] * b[0],
+        t[1] - m[1] * b[1],
+        t[2] - m[2] * b[2],
+        t[3] - m[3] * b[3],
+    ]
 }
 
 /// `targets[r] −= m[r]·b`, lane by lane.
 #[inline(always)]
 fn axpy_lanes<T: Scalar>(targets: &mut [[T; LANES]], m: &[[T; LANES]], b: &[T; LANES]) {
     for (target, m) in targets.iter_mut().zip(m) {
-        for lane in 0..LANES {
-            target[lane] -= m[lane] * b[lane];
-        }
+        *target = msub(*target, *m, *b);
     }
 }
 
@@ -653,7 +833,7 @@ mod tests {
     #[test]
     fn interleaved_lanes_are_the_single_factorisations() {
         let mut seed = 1234;
-        for &(n, kl, ku) in &[(40, 5, 3), (164, 7, 5), (9, 2, 2), (30, 1, 0)] {
+        for &(n, kl, ku) in &[(40, 5, 3), (164, 5, 7), (164, 7, 5), (9, 2, 2), (30, 1, 0)] {
             let matrices: Vec<BandMatrix> = (0..LANES)
                 .map(|_| random_band(n, kl, ku, &mut seed).0)
                 .collect();
@@ -681,6 +861,20 @@ mod tests {
         assert_eq!(
             lanes.factor([&regular, &regular, &singular, &regular]),
             Err((2, SingularMatrix { column: 2 }))
+        );
+        // Also in the fixed-length kernel of the bearing's shape: column 3 of lane 1 is
+        // zero, and stays zero through the elimination.
+        let mut seed = 77;
+        let mut matrices: Vec<BandMatrix> = (0..LANES)
+            .map(|_| random_band(20, FIXED_LOWER, FIXED_REACH - FIXED_LOWER, &mut seed).0)
+            .collect();
+        for i in 0..=3 + FIXED_LOWER {
+            matrices[1].set(i, 3, 0.0);
+        }
+        let mut lanes = Interleaved::new(20, FIXED_LOWER, FIXED_REACH - FIXED_LOWER);
+        assert_eq!(
+            lanes.factor([&matrices[0], &matrices[1], &matrices[2], &matrices[3]]),
+            Err((1, SingularMatrix { column: 3 }))
         );
     }
 
