@@ -414,32 +414,20 @@ impl<T: Scalar> Interleaved<T> {
         for k in 0..n {
             let km = kl.min(n - 1 - k);
             let col = at(k, k);
+            let offsets = pivot_offsets(&data[col..=col + km], k)?;
+            for (lane, &p) in offsets.iter().enumerate() {
+                self.pivots[k][lane] = k + p;
+                ju[lane] = ju[lane].max((k + ku + p).min(n - 1));
+            }
+            // The update runs up to the last column any lane's interchanges reached (beyond
+            // a lane's own, its row k holds zeros).
+            let last = ju.iter().copied().max().unwrap_or(k);
             if kl == FIXED_LOWER && km == FIXED_LOWER {
                 // The bearing's blocks: interchange and update fused, in fixed lengths.
-                let offsets = pivot_offsets::<T, FIXED_LOWER>(&data[col..=col + FIXED_LOWER], k)?;
-                for (lane, &p) in offsets.iter().enumerate() {
-                    self.pivots[k][lane] = k + p;
-                    ju[lane] = ju[lane].max((k + ku + p).min(n - 1));
-                }
-                let last = ju.iter().copied().max().unwrap_or(k);
                 eliminate_fixed::<T, FIXED_LOWER>(data, offsets, k, last, ld, kv);
                 continue;
             }
-            for lane in 0..LANES {
-                let mut p = 0;
-                let mut best = data[col][lane].magnitude();
-                for r in 1..=km {
-                    let v = data[col + r][lane].magnitude();
-                    if v > best {
-                        best = v;
-                        p = r;
-                    }
-                }
-                self.pivots[k][lane] = k + p;
-                if best == 0.0 || !best.is_finite() {
-                    return Err((lane, SingularMatrix { column: k }));
-                }
-                ju[lane] = ju[lane].max((k + ku + p).min(n - 1));
+            for (lane, &p) in offsets.iter().enumerate() {
                 if p != 0 {
                     for j in k..=ju[lane] {
                         let (x, y) = (at(k, j), at(k + p, j));
@@ -461,9 +449,7 @@ impl<T: Scalar> Interleaved<T> {
                     m[lane] *= inv[lane];
                 }
             }
-            // Rank-one update of the trailing block, column by column: up to the last column
-            // any lane's interchanges reached (beyond a lane's own, its row k holds zeros).
-            let last = ju.iter().copied().max().unwrap_or(k);
+            // Rank-one update of the trailing block, column by column, up to `last`.
             let (head, tail) = data.split_at_mut(col + 1 + km);
             let l = &head[col + 1..];
             for j in k + 1..=last {
@@ -574,18 +560,18 @@ impl<T: Scalar> Interleaved<T> {
     }
 }
 
-/// The partial pivot of column k in each lane, as the offset (0..=KL) of its row below k,
-/// from the column's entries on and below the diagonal (`column`, KL + 1 of them): the first
-/// of the largest magnitudes, as [`BandLu`] chooses it.
+/// The partial pivot of column k in each lane, as the offset of its row below k, from the
+/// column's entries on and below the diagonal (`column`): the first of the largest
+/// magnitudes, as [`BandLu`] chooses it; the first singular lane, if any.
 #[inline(always)]
-fn pivot_offsets<T: Scalar, const KL: usize>(
+fn pivot_offsets<T: Scalar>(
     column: &[[T; LANES]],
     k: usize,
 ) -> Result<[usize; LANES], (usize, SingularMatrix)> {
     let mut offsets = [0usize; LANES];
     for (lane, offset) in offsets.iter_mut().enumerate() {
         let mut best = column[0][lane].magnitude();
-        for (r, row) in column.iter().enumerate().take(KL + 1).skip(1) {
+        for (r, row) in column.iter().enumerate().skip(1) {
             let v = row[lane].magnitude();
             if v > best {
                 best = v;
