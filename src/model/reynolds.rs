@@ -81,24 +81,11 @@ pub fn interval_flux(
     left: (f64, f64),
     right: (f64, f64),
 ) -> IntervalFlux {
-    let (pl, hl) = left;
-    let (pr, hr) = right;
-    let (hl2, hr2) = (hl * hl, hr * hr);
-    let (hl3, hr3) = (hl2 * hl, hr2 * hr);
-    let mean = 0.5 * (pl * hl3 + pr * hr3);
-    let slope = (pr - pl) / length;
-    let value = bearing_number * pl * hl - mean * slope;
-    let gradient = [
-        bearing_number * hl - 0.5 * hl3 * slope + mean / length,
-        bearing_number * pl - 1.5 * pl * hl2 * slope,
-        -0.5 * hr3 * slope - mean / length,
-        -1.5 * pr * hr2 * slope,
-    ];
-    IntervalFlux { value, gradient }
+    interval_flux_with(CouetteScheme::Upwind, bearing_number, length, left, right)
 }
 
-/// [`interval_flux`] with the Couette term of `scheme`: upwind (the paper's, that function)
-/// or the mean of the two nodes.
+/// [`interval_flux`] with the Couette term of `scheme`: upwind (the paper's, from the left
+/// node) or the mean of the two nodes; the Poiseuille term is the same for both.
 #[inline(always)]
 pub fn interval_flux_with(
     scheme: CouetteScheme,
@@ -107,25 +94,34 @@ pub fn interval_flux_with(
     left: (f64, f64),
     right: (f64, f64),
 ) -> IntervalFlux {
-    match scheme {
-        CouetteScheme::Upwind => interval_flux(bearing_number, length, left, right),
+    let (pl, hl) = left;
+    let (pr, hr) = right;
+    // The Couette flux Λph and its derivatives by (p_l, h_l, p_r, h_r).
+    let (couette, d) = match scheme {
+        CouetteScheme::Upwind => (
+            bearing_number * pl * hl,
+            [bearing_number * hl, bearing_number * pl, 0.0, 0.0],
+        ),
         CouetteScheme::SecondOrder => {
-            let (pl, hl) = left;
-            let (pr, hr) = right;
-            let (hl2, hr2) = (hl * hl, hr * hr);
-            let (hl3, hr3) = (hl2 * hl, hr2 * hr);
-            let mean = 0.5 * (pl * hl3 + pr * hr3);
-            let slope = (pr - pl) / length;
             let half = 0.5 * bearing_number;
-            let value = half * (pl * hl + pr * hr) - mean * slope;
-            let gradient = [
-                half * hl - 0.5 * hl3 * slope + mean / length,
-                half * pl - 1.5 * pl * hl2 * slope,
-                half * hr - 0.5 * hr3 * slope - mean / length,
-                half * pr - 1.5 * pr * hr2 * slope,
-            ];
-            IntervalFlux { value, gradient }
+            (
+                half * (pl * hl + pr * hr),
+                [half * hl, half * pl, half * hr, half * pr],
+            )
         }
+    };
+    let (hl2, hr2) = (hl * hl, hr * hr);
+    let (hl3, hr3) = (hl2 * hl, hr2 * hr);
+    let mean = 0.5 * (pl * hl3 + pr * hr3);
+    let slope = (pr - pl) / length;
+    IntervalFlux {
+        value: couette - mean * slope,
+        gradient: [
+            d[0] - 0.5 * hl3 * slope + mean / length,
+            d[1] - 1.5 * pl * hl2 * slope,
+            d[2] - 0.5 * hr3 * slope - mean / length,
+            d[3] - 1.5 * pr * hr2 * slope,
+        ],
     }
 }
 
