@@ -14,6 +14,15 @@ fn next(seed: &mut u64) -> f64 {
     (*seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
 }
 
+/// `state` with each value v moved by `relative`·u·max(|v|, `floor`), u uniform in [−1, 1)
+/// from `seed`: a realistic iterate at which no unknown sits at a special value.
+fn perturbed(state: &[f64], mut seed: u64, relative: f64, floor: f64) -> Vec<f64> {
+    state
+        .iter()
+        .map(|&v| v + relative * next(&mut seed) * v.abs().max(floor))
+        .collect()
+}
+
 #[test]
 fn analytic_jacobian_matches_central_differences() {
     let mut bearing = Bearing::new(Parameters {
@@ -27,13 +36,7 @@ fn analytic_jacobian_matches_central_differences() {
     let disc = bearing.discretisation().clone();
     let old = disc.old_level(bearing.state(), 19.0);
     bearing.step().unwrap();
-    // A realistic iterate, perturbed so that no unknown sits at a special value.
-    let mut seed = 0x2545_f491_4f6c_dd1d;
-    let x: Vec<f64> = bearing
-        .state()
-        .iter()
-        .map(|&v| v + 1e-2 * next(&mut seed) * v.abs().max(0.1))
-        .collect();
+    let x = perturbed(bearing.state(), 0x2545_f491_4f6c_dd1d, 1e-2, 0.1);
     let inputs = StepInputs {
         dt: 0.002,
         bearing_number: 19.0,
@@ -77,13 +80,8 @@ fn analytic_jacobian_matches_central_differences_with_the_journal_on_the_asperit
     assert!(eq.contact_load() > 0.1, "{}", eq.contact_load());
     let disc = eq.discretisation().clone();
     let old = disc.old_level(eq.state(), 0.5);
-    let mut seed = 0x9e37_79b9_7f4a_7c15;
     // Perturbed by 1e-3 relative: films of 0.02 c stay inside the contact range 4σ = 0.12 c.
-    let x: Vec<f64> = eq
-        .state()
-        .iter()
-        .map(|&v| v + 1e-3 * next(&mut seed) * v.abs().max(0.01))
-        .collect();
+    let x = perturbed(eq.state(), 0x9e37_79b9_7f4a_7c15, 1e-3, 0.01);
     let inputs = StepInputs {
         dt: 0.002,
         bearing_number: 0.5,
@@ -105,12 +103,7 @@ fn analytic_jacobian_matches_central_differences_with_the_second_order_couette_f
     }
     let disc = bearing.discretisation().clone();
     let old = disc.old_level(bearing.state(), 19.0);
-    let mut seed = 0x2545_f491_4f6c_dd1d;
-    let x: Vec<f64> = bearing
-        .state()
-        .iter()
-        .map(|&v| v + 1e-2 * next(&mut seed) * v.abs().max(0.1))
-        .collect();
+    let x = perturbed(bearing.state(), 0x2545_f491_4f6c_dd1d, 1e-2, 0.1);
     let inputs = StepInputs {
         dt: 0.002,
         bearing_number: 19.0,
