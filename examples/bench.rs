@@ -367,9 +367,17 @@ fn rust_run(mut bearing: Bearing, span: f64) -> RustRun {
 
 /// The FMU of the default bundle, instantiated in-process through the exported C functions:
 /// the default experiment (0 to 80 ms, the inputs at their start values) in communication
-/// steps of `step` seconds, reading x and y after each. Returns (wall seconds of the steps,
-/// internal steps, (x, y) in units of c every 40 µs).
-fn fmu_run(dir: &std::path::Path, step: f64, adaptive: Option<f64>, interpolate: bool) -> FmuRun {
+/// steps of `step` seconds, reading x and y after each (with `every_output`, every Real
+/// output in the same call, as an importer that records them all does; the FMU evaluates
+/// an output only when it is read). Returns (wall seconds of the steps, internal steps,
+/// (x, y) in units of c every 40 µs).
+fn fmu_run(
+    dir: &std::path::Path,
+    step: f64,
+    adaptive: Option<f64>,
+    interpolate: bool,
+    every_output: bool,
+) -> FmuRun {
     use shell_bearing::fmi2::functions::*;
     use shell_bearing::fmi2::model_description::from_xml;
     use shell_bearing::fmi2::resources::file_uri_of_path;
@@ -397,7 +405,19 @@ fn fmu_run(dir: &std::path::Path, step: f64, adaptive: Option<f64>, interpolate:
         component_environment: std::ptr::null_mut(),
     };
     let name = CString::new("bench").unwrap();
-    let outputs = [vr("x"), vr("y")];
+    // x and y first: the samples are the first two values read.
+    let mut outputs = vec![vr("x"), vr("y")];
+    if every_output {
+        outputs.extend(
+            md.model_variables
+                .variables
+                .iter()
+                .filter(|v| {
+                    v.causality == "output" && v.real.is_some() && v.name != "x" && v.name != "y"
+                })
+                .map(|v| v.value_reference),
+        );
+    }
     let steps_vr = vr("internal_steps");
     let stop = RUN / 500.0;
     let count = (stop / step).round() as usize;
@@ -435,7 +455,7 @@ fn fmu_run(dir: &std::path::Path, step: f64, adaptive: Option<f64>, interpolate:
         );
         assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK);
-        let mut values = [0.0; 2];
+        let mut values = vec![0.0; outputs.len()];
         let start = Instant::now();
         for k in 0..count {
             let status = fmi2DoStep(c, k as f64 * step, step, FMI2_TRUE);
@@ -446,7 +466,7 @@ fn fmu_run(dir: &std::path::Path, step: f64, adaptive: Option<f64>, interpolate:
                 k as f64 * step
             );
             assert_eq!(
-                fmi2GetReal(c, outputs.as_ptr(), 2, values.as_mut_ptr()),
+                fmi2GetReal(c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr()),
                 fmi2Status::fmi2OK
             );
             if (k + 1) % every == 0 {
@@ -535,17 +555,26 @@ fn realtime_section(repeats: usize, tolerance: f64) -> (Value, Vec<String>) {
         None,
     )
     .expect("an unpacked FMU");
-    for (adaptive, interpolate, label) in [
-        (true, false, "adaptive"),
-        (true, true, "adaptive, interpolated"),
-        (false, false, "fixed"),
+    for (adaptive, interpolate, every_output, label) in [
+        (true, false, false, "adaptive"),
+        (true, false, true, "adaptive, every output"),
+        (true, true, false, "adaptive, interpolated"),
+        (false, false, false, "fixed"),
     ] {
         for (name, step) in [
             ("FMU, 40 µs communication steps", 4e-5),
             ("FMU, 10 µs communication steps", 1e-5),
         ] {
             let mut runs: Vec<FmuRun> = (0..repeats.max(1))
-                .map(|_| fmu_run(&dir, step, adaptive.then_some(tolerance), interpolate))
+                .map(|_| {
+                    fmu_run(
+                        &dir,
+                        step,
+                        adaptive.then_some(tolerance),
+                        interpolate,
+                        every_output,
+                    )
+                })
                 .collect();
             runs.sort_by(|a, b| a.0.total_cmp(&b.0));
             let (wall, steps, samples) = runs.swap_remove(runs.len() / 2);

@@ -157,6 +157,47 @@ fn a_reset_instance_runs_like_a_fresh_one() {
     assert_eq!(reused.run(0.0, 1e-4, 20), expected);
 }
 
+/// The outputs are evaluated as they are read, each from what it needs: read one at a time
+/// (the fingerprint: every output by its own call), all Reals in one call, or a few, after
+/// the same steps, every value is the same to the bit; and a read after a step is of the new
+/// state, not the last one read (the shaft moves every step of the start-up).
+#[test]
+fn outputs_read_one_at_a_time_or_together_are_the_same() {
+    let fmu = Fmu::unpack("lazy", 4, 21);
+    let reals: Vec<&str> = fmu
+        .names
+        .iter()
+        .filter(|n| fmu.causality[*n] == "output" && fmu.types[*n] == "Real")
+        .map(String::as_str)
+        .collect();
+    let (one, all, few) = (
+        fmu.instantiate("one", false),
+        fmu.instantiate("all", false),
+        fmu.instantiate("few", false),
+    );
+    for inst in [&one, &all, &few] {
+        inst.initialize(0.0, None);
+    }
+    let mut last_y = f64::NAN;
+    for k in 0..20 {
+        let t = k as f64 * 1e-4;
+        for inst in [&one, &all, &few] {
+            assert_eq!(inst.step(t, 1e-4), Status::fmi2OK);
+        }
+        // `few` reads y alone, then force_x with y again, then everything.
+        let y = few.real("y");
+        assert_ne!(y, last_y, "step {k}: y is the last step's");
+        last_y = y;
+        assert_eq!(few.reals(&["force_x", "y"])[1].to_bits(), y.to_bits());
+        let together = all.reals(&reals);
+        let fingerprint = one.fingerprint();
+        assert_eq!(fingerprint, few.fingerprint(), "step {k}");
+        let singly: Vec<u64> = reals.iter().map(|n| one.real(n).to_bits()).collect();
+        let together: Vec<u64> = together.iter().map(|v| v.to_bits()).collect();
+        assert_eq!(singly, together, "step {k}");
+    }
+}
+
 /// canHandleVariableCommunicationStepSize: steps of any length land exactly on their end
 /// (internal steps of dt, the last shortened), and the state after 1 ms does not depend on
 /// how the millisecond was cut into communication steps beyond round-off of the internal

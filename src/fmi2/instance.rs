@@ -323,10 +323,29 @@ pub(crate) struct Instance<M: Model> {
     template: M,
     /// The simulation proper.
     pub sim: Simulation<M>,
-    /// Values of the computed variables, by value reference; `None` when stale.
-    computed: Option<Vec<Scalar>>,
+    /// Values of the computed variables, by value reference, and which are current.
+    computed: Computed,
     /// Addresses of the FMU states this instance made and has not freed.
     pub states: std::collections::HashSet<usize>,
+}
+
+/// The computed variables' values of an instance, evaluated variable by variable as they
+/// are read ([`Model::evaluate`]) and kept until the state or a value changes.
+#[derive(Debug, Clone, Default)]
+struct Computed {
+    /// By value reference (the entries of other variables are not read).
+    values: Vec<Scalar>,
+    /// Whether `values[vr]` is current.
+    current: Vec<bool>,
+    /// Work space: the variables a read needs evaluated.
+    missing: Vec<u32>,
+}
+
+impl Computed {
+    /// Nothing is current any more.
+    fn invalidate(&mut self) {
+        self.current.fill(false);
+    }
 }
 
 impl<M: Model> Instance<M> {
@@ -348,7 +367,7 @@ impl<M: Model> Instance<M> {
             guid,
             sim: Self::fresh(&model),
             template: model,
-            computed: None,
+            computed: Computed::default(),
             states: Default::default(),
         }
     }
@@ -439,7 +458,7 @@ impl<M: Model> Instance<M> {
     /// at its start value, logging as at instantiation. Saved FMU states stay valid.
     pub(crate) fn reset(&mut self) -> Outcome {
         self.sim = Self::fresh(&self.template);
-        self.computed = None;
+        self.computed.invalidate();
         self.categories = Self::initial_categories(&self.template, self.logging_at_instantiation);
         Ok(fmi2Status::fmi2OK)
     }
@@ -473,7 +492,7 @@ impl<M: Model> Instance<M> {
         };
         self.sim.clock = Clock::at(start);
         self.sim.model.parameters_changed();
-        self.computed = None;
+        self.computed.invalidate();
         Ok(fmi2Status::fmi2OK)
     }
 
@@ -500,9 +519,8 @@ impl<M: Model> Instance<M> {
     /// that every computed value is finite, and moves to stepComplete.
     pub(crate) fn exit_initialization_mode(&mut self) -> Outcome {
         self.ensure_initialized()?;
-        self.ensure_computed()?;
-        let computed = self.computed.as_ref().expect("just computed");
-        if let Some(name) = self.first_non_finite(computed, None) {
+        self.ensure_computed(None)?;
+        if let Some(name) = self.first_non_finite(&self.computed.values, None) {
             return Err(Failure::error(format!(
                 "the initial value of `{name}` is not finite: the parameters are outside the \
                  range the model can represent"
@@ -540,12 +558,37 @@ impl<M: Model> Instance<M> {
         Ok(v)
     }
 
-    fn ensure_computed(&mut self) -> Result<(), Failure> {
-        if self.computed.is_none() {
-            self.ensure_initialized()?;
-            let mut out = self.sim.values.clone();
-            self.sim.model.evaluate(&self.sim.values, &mut out);
-            self.computed = Some(out);
+    /// Makes the computed variables among `vrs` (all, if `None`) current: the model
+    /// evaluates those that are not.
+    fn ensure_computed(&mut self, vrs: Option<&[u32]>) -> Result<(), Failure> {
+        self.ensure_initialized()?;
+        let table = &self.template.info().variables;
+        let computed = &mut self.computed;
+        if computed.values.len() != self.sim.values.len() {
+            computed.values = self.sim.values.clone();
+            computed.current = vec![false; self.sim.values.len()];
+        }
+        computed.missing.clear();
+        let stale = |vr: u32| {
+            table.variables()[vr as usize].causality.is_computed() && !computed.current[vr as usize]
+        };
+        match vrs {
+            Some(vrs) => computed
+                .missing
+                .extend(vrs.iter().copied().filter(|&vr| stale(vr))),
+            None => computed
+                .missing
+                .extend((0..table.variables().len() as u32).filter(|&vr| stale(vr))),
+        }
+        if computed.missing.is_empty() {
+            return Ok(());
+        }
+        let wanted = vrs.is_some().then_some(computed.missing.as_slice());
+        self.sim
+            .model
+            .evaluate(&self.sim.values, wanted, &mut computed.values);
+        for &vr in &computed.missing {
+            computed.current[vr as usize] = true;
         }
         Ok(())
     }
@@ -574,9 +617,8 @@ impl<M: Model> Instance<M> {
             needs_computed |= self.variable(vr, var_type)?.causality.is_computed();
         }
         if needs_computed {
-            self.ensure_computed()?;
-            let computed = self.computed.as_ref().expect("computed above");
-            if let Some(name) = self.first_non_finite(computed, Some(vrs)) {
+            self.ensure_computed(Some(vrs))?;
+            if let Some(name) = self.first_non_finite(&self.computed.values, Some(vrs)) {
                 return Err(Failure::error(format!(
                     "the value of `{name}` is not finite (the model has left the range it can \
                      represent)"
@@ -588,7 +630,7 @@ impl<M: Model> Instance<M> {
             .iter()
             .map(|&vr| {
                 if table.variables()[vr as usize].causality.is_computed() {
-                    self.computed.as_ref().expect("computed above")[vr as usize]
+                    self.computed.values[vr as usize]
                 } else {
                     self.sim.values[vr as usize]
                 }
@@ -645,7 +687,7 @@ impl<M: Model> Instance<M> {
         if inputs_changed {
             self.sim.model.inputs_changed();
         }
-        self.computed = None;
+        self.computed.invalidate();
         Ok(fmi2Status::fmi2OK)
     }
 
@@ -688,7 +730,7 @@ impl<M: Model> Instance<M> {
             step,
             to: next.seconds(),
         };
-        self.computed = None;
+        self.computed.invalidate();
         let log = InstanceLog {
             name: &self.name,
             callbacks: &self.callbacks,
@@ -765,6 +807,6 @@ impl<M: Model> Instance<M> {
     /// Replaces the simulation (fmi2SetFMUstate, fmi2DeSerializeFMUstate).
     pub(crate) fn restore(&mut self, sim: Simulation<M>) {
         self.sim = sim;
-        self.computed = None;
+        self.computed.invalidate();
     }
 }

@@ -133,10 +133,12 @@ pub trait Model: Clone {
         log: &dyn Log,
     ) -> Result<(), String>;
 
-    /// Writes the value of every computed variable (outputs and calculated parameters) into
-    /// `out`, by value reference; the other entries are left alone. Called after
-    /// [`Model::initialize`].
-    fn evaluate(&self, values: &[Scalar], out: &mut [Scalar]);
+    /// Writes the values of the computed variables (outputs and calculated parameters)
+    /// `wanted` (every one when `None`) into `out`, by value reference; it may write other
+    /// computed variables too, and leaves the other entries alone. Called after
+    /// [`Model::initialize`], with the values current (fmi2GetReal and its kin ask only for
+    /// what they read, so that an importer pays for the outputs it reads).
+    fn evaluate(&self, values: &[Scalar], wanted: Option<&[u32]>, out: &mut [Scalar]);
 
     /// Advances by one communication step with the current input values.
     fn do_step(&mut self, values: &[Scalar], clock: &StepClock, log: &dyn Log) -> StepOutcome;

@@ -23,6 +23,8 @@ struct Integrator {
     info: std::sync::Arc<ModelInfo>,
     y: Option<f64>,
     steps: i32,
+    /// The `wanted` of every evaluation, for the test of the instance's cache.
+    evaluations: std::sync::Arc<std::sync::Mutex<Vec<Option<Vec<u32>>>>>,
 }
 
 const GAIN: u32 = 0;
@@ -98,6 +100,7 @@ impl Model for Integrator {
             }),
             y: None,
             steps: 0,
+            evaluations: Default::default(),
         })
     }
 
@@ -123,7 +126,11 @@ impl Model for Integrator {
         Ok(())
     }
 
-    fn evaluate(&self, values: &[Scalar], out: &mut [Scalar]) {
+    fn evaluate(&self, values: &[Scalar], wanted: Option<&[u32]>, out: &mut [Scalar]) {
+        self.evaluations
+            .lock()
+            .unwrap()
+            .push(wanted.map(<[u32]>::to_vec));
         out[Y as usize] = Scalar::Real(self.y.unwrap_or(0.0));
         out[DOUBLED as usize] = Scalar::Real(2.0 * values[GAIN as usize].as_f64());
         out[STEPS as usize] = Scalar::Integer(self.steps);
@@ -159,6 +166,7 @@ impl Model for Integrator {
             info: self.info.clone(),
             y: some.then_some(y),
             steps: r.u32()? as i32,
+            evaluations: self.evaluations.clone(),
         })
     }
 }
@@ -231,6 +239,54 @@ fn values_are_checked_by_type_causality_and_phase() {
         inst.get(&[STEPS], VarType::Integer).unwrap(),
         vec![Scalar::Integer(1)]
     );
+}
+
+/// A read evaluates only the computed variables it reads that are not current, once: the
+/// model is asked for exactly those; a step, a set and a reset make every value stale again.
+#[test]
+fn reads_evaluate_what_they_read_once_per_state() {
+    let mut inst = started(0.0);
+    let evaluations = inst.sim.model.evaluations.clone();
+    let asked = || std::mem::take(&mut *evaluations.lock().unwrap());
+    // exit_initialization_mode checked every computed value.
+    assert_eq!(asked(), vec![None]);
+    inst.set(&[U], &[Scalar::Real(2.0)]).unwrap();
+    assert_eq!(inst.do_step(0.0, 0.5), Ok(fmi2Status::fmi2OK));
+    assert!(asked().is_empty(), "a step evaluates nothing itself");
+    assert_eq!(real(&mut inst, Y), 1.0);
+    assert_eq!(asked(), vec![Some(vec![Y])]);
+    assert_eq!(real(&mut inst, Y), 1.0);
+    assert!(asked().is_empty(), "y is current");
+    // A batch asks for what is stale in it, and not for parameters or inputs.
+    let got = inst.get(&[Y, STEPS], VarType::Integer);
+    assert!(got.is_err(), "y is not an Integer");
+    assert_eq!(
+        inst.get(&[STEPS], VarType::Integer).unwrap(),
+        vec![Scalar::Integer(1)]
+    );
+    assert_eq!(asked(), vec![Some(vec![STEPS])]);
+    assert_eq!(
+        inst.get(&[U, Y], VarType::Real).unwrap()[1],
+        Scalar::Real(1.0)
+    );
+    assert!(asked().is_empty());
+    // A set of an input: stale (y does not depend on u, but the cache does not know that).
+    inst.set(&[U], &[Scalar::Real(4.0)]).unwrap();
+    assert_eq!(real(&mut inst, Y), 1.0);
+    assert_eq!(asked(), vec![Some(vec![Y])]);
+    // A step: the new values, not the kept ones.
+    assert_eq!(inst.do_step(0.5, 0.5), Ok(fmi2Status::fmi2OK));
+    assert_eq!(real(&mut inst, Y), 3.0);
+    assert_eq!(
+        inst.get(&[STEPS], VarType::Integer).unwrap(),
+        vec![Scalar::Integer(2)]
+    );
+    assert_eq!(asked(), vec![Some(vec![Y]), Some(vec![STEPS])]);
+    // A reset: the start values again.
+    inst.reset().unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    assert_eq!(real(&mut inst, Y), 0.0);
 }
 
 #[test]

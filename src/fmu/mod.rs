@@ -622,7 +622,7 @@ impl Model for BearingModel {
         Ok(())
     }
 
-    fn evaluate(&self, values: &[Scalar], out: &mut [Scalar]) {
+    fn evaluate(&self, values: &[Scalar], wanted: Option<&[u32]>, out: &mut [Scalar]) {
         let bearing = self
             .bearing
             .as_ref()
@@ -638,7 +638,7 @@ impl Model for BearingModel {
                     out,
                 )
             }
-            None => self.evaluate_bearing(bearing, values, out),
+            None => self.evaluate_bearing(bearing, values, wanted, out),
         }
     }
 
@@ -855,8 +855,8 @@ impl BearingModel {
                         continue;
                     }
                     let mut ends = [values.to_vec(), values.to_vec()];
-                    self.evaluate_bearing(&start, values, &mut ends[0]);
-                    self.evaluate_bearing(bearing, values, &mut ends[1]);
+                    self.evaluate_bearing(&start, values, None, &mut ends[0]);
+                    self.evaluate_bearing(bearing, values, None, &mut ends[1]);
                     self.ahead = Some(Box::new(Ahead {
                         span: [t0, bearing.time()],
                         start,
@@ -875,22 +875,32 @@ impl BearingModel {
 
     /// Every computed variable of `bearing` (the outputs in SI, the coefficients, the motion
     /// variant's feedthrough) into `out`.
-    fn evaluate_bearing(&self, bearing: &Bearing, values: &[Scalar], out: &mut [Scalar]) {
+    fn evaluate_bearing(
+        &self,
+        bearing: &Bearing,
+        values: &[Scalar],
+        wanted: Option<&[u32]>,
+        out: &mut [Scalar],
+    ) {
+        let quantities = &self.bundle.quantities;
         outputs::evaluate(
             bearing,
-            &self.bundle.quantities,
+            quantities,
             self.bundle.config.stations,
             self.reference.bearing_number,
+            wanted,
             out,
         );
-        let correction = self.feedthrough(values, bearing);
-        for (slot, q) in out.iter_mut().zip(&self.bundle.quantities) {
-            match q {
+        let correction = std::cell::OnceCell::new();
+        let correction = || *correction.get_or_init(|| self.feedthrough(values, bearing));
+        let mut visit = |vr: usize| {
+            let slot = &mut out[vr];
+            match &quantities[vr] {
                 Quantity::Output(Output::ForceX) => {
-                    *slot = Scalar::Real(slot.as_f64() + correction[0])
+                    *slot = Scalar::Real(slot.as_f64() + correction()[0])
                 }
                 Quantity::Output(Output::ForceY) => {
-                    *slot = Scalar::Real(slot.as_f64() + correction[1])
+                    *slot = Scalar::Real(slot.as_f64() + correction()[1])
                 }
                 Quantity::Coefficient(c) => {
                     let (k, d) = self.coefficients.unwrap_or_default();
@@ -902,6 +912,10 @@ impl BearingModel {
                 }
                 _ => {}
             }
+        };
+        match wanted {
+            Some(wanted) => wanted.iter().for_each(|&vr| visit(vr as usize)),
+            None => (0..quantities.len()).for_each(visit),
         }
     }
 
