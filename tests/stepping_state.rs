@@ -1,7 +1,7 @@
 //! Adaptive steps and the state: a bearing restored from its bytes in the middle of an
 //! adaptive run (the controller's next step, the smooth history, the slopes, the last error
 //! estimate and the carried factorisation all in the snapshot) steps on bit for bit, through
-//! contact changes and a change of the load.
+//! contact changes and a change of the load; and so does a detached copy attached again.
 
 use shell_bearing::model::system::StepControl;
 use shell_bearing::{Bearing, Parameters};
@@ -37,4 +37,30 @@ fn a_restored_adaptive_run_steps_on_bit_for_bit() {
     assert_eq!(original.contact_changes(), restored.contact_changes());
     assert!(original.contact_changes() >= 2);
     assert_eq!(original.next_step().to_bits(), again.next_step().to_bits());
+}
+
+/// A detached copy (no solver work space, as the FMU keeps the start of a step it may go
+/// back to) encodes as the original does, and attached again steps on bit for bit, with
+/// adaptive and with fixed steps, through contact changes.
+#[test]
+fn a_detached_copy_attached_again_steps_on_bit_for_bit() {
+    for step_control in [StepControl::Adaptive, StepControl::Fixed] {
+        let mut original = Bearing::new(Parameters {
+            step_control,
+            ..Parameters::paper(65.0)
+        })
+        .unwrap();
+        original.advance_to(0.5).unwrap();
+        let detached = original.detached();
+        assert_eq!(detached.to_bytes(), original.to_bytes());
+        assert_eq!(detached.shaft(), original.shaft());
+        let mut attached = detached.attached();
+        for b in [&mut original, &mut attached] {
+            b.advance_to(1.5).unwrap();
+        }
+        assert_eq!(bits(&original), bits(&attached), "{step_control:?}");
+        assert_eq!(original.steps(), attached.steps());
+        assert!(original.contact_changes() >= 2, "{step_control:?}");
+        assert_eq!(original.contact_changes(), attached.contact_changes());
+    }
 }

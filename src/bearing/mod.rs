@@ -430,6 +430,44 @@ impl Bearing {
         Ok(Bearing::at_start(disc, state, modes))
     }
 
+    /// A copy of the bearing without its solver's work space: the state, the history and
+    /// the record of what the carried-over factors were formed from, but not the factors
+    /// (about a tenth of what [`Clone::clone`] copies at the paper's mesh, whose fresh
+    /// allocations may each fault in new pages). It answers every
+    /// query about the state (outputs, snapshots by [`Bearing::encode`]); to step it again,
+    /// [`Bearing::attached`] forms the factors again. The FMU keeps the start of an internal
+    /// step it may go back to this way (docs/interface.md §4).
+    pub fn detached(&self) -> Bearing {
+        Bearing {
+            disc: self.disc.clone(),
+            state: self.state.clone(),
+            modes: self.modes.clone(),
+            time: self.time,
+            steps: self.steps,
+            contact_changes: self.contact_changes,
+            sliding_work: self.sliding_work,
+            last: self.last,
+            history: self.history.clone(),
+            linearisation: self.linearisation.clone(),
+            work: step::Workspace::new_empty(),
+            journal_path: self.journal_path,
+            next_step: self.next_step,
+            smooth: self.smooth,
+            previous_error: self.previous_error,
+            slopes: self.slopes.clone(),
+        }
+    }
+
+    /// A [`Bearing::detached`] copy made ready to step: its work space made and the
+    /// carried-over factors formed again from their record, so that it steps on bit for bit
+    /// as the bearing it was detached from (as a state restored by [`Bearing::decode`]
+    /// does).
+    pub fn attached(mut self) -> Bearing {
+        self.work = step::Workspace::new(&self.disc);
+        self.refactor();
+        self
+    }
+
     /// A bearing in a given state at time 0: `state` laid out by [`Layout`] (for example
     /// an equilibrium, [`crate::analysis::Equilibrium::state`]) with the contact `modes` it
     /// holds. The state is taken as it is; stepping from it solves the model's equations

@@ -652,7 +652,7 @@ impl Workspace {
     }
 
     /// A placeholder holding no storage, while the real one is lent out.
-    fn new_empty() -> Self {
+    pub(super) fn new_empty() -> Self {
         Workspace {
             system: BorderedSystem::new(&[], 0, 0, 0),
             dense: None,

@@ -26,7 +26,8 @@ pub(super) type InputValues = [f64; Input::ALL.len()];
 /// An internal step that ended after the communication point.
 #[derive(Debug, Clone)]
 pub(super) struct Ahead {
-    /// The bearing at the start of the step.
+    /// The bearing at the start of the step, [`Bearing::detached`] (made ready to step
+    /// again by [`Bearing::attached`] if it is gone back to).
     pub start: Box<Bearing>,
     /// The values of the inputs the step was taken with.
     pub inputs: InputValues,
@@ -125,7 +126,7 @@ impl Ahead {
 
     /// The step of [`Ahead::encode`], its values typed after `variables`.
     pub fn decode(r: &mut Reader, variables: &[Variable]) -> Result<Ahead, CodecError> {
-        let start = Box::new(Bearing::decode(r)?);
+        let start = Box::new(Bearing::decode(r)?.detached());
         let inputs: InputValues = r
             .f64s(Input::ALL.len(), "inputs")?
             .try_into()

@@ -845,7 +845,8 @@ impl BearingModel {
                 last = bearing.step_towards(target)?;
                 continue;
             }
-            let start = Box::new(bearing.clone());
+            // Without the solver's work space: formed again only if the bearing goes back.
+            let start = Box::new(bearing.detached());
             let t0 = bearing.time();
             match bearing.step_towards(t0 + step) {
                 Ok(report) => {
@@ -866,7 +867,7 @@ impl BearingModel {
                     return Ok(last);
                 }
                 Err(_) => {
-                    *bearing = *start;
+                    *bearing = start.attached();
                     return bearing.advance_to_within(target, resolution);
                 }
             }
@@ -942,7 +943,7 @@ impl BearingModel {
             if ahead.inputs != inputs {
                 // An input changed inside that step: back to its start, and on to this
                 // communication point with the inputs it was taken with.
-                *bearing = *ahead.start;
+                *bearing = ahead.start.attached();
                 let from = scales.time_from_si(clock.from);
                 if let Err(error) = bearing.advance_to_within(from, resolution) {
                     return StepOutcome::Discard {
