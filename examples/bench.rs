@@ -17,7 +17,8 @@
 //!   second, with adaptive steps at the default tolerance and with the paper's fixed steps,
 //!   for the l = 120 start-up (80 ms), one second at rest, the l = 65 orbit (80 ms) and the
 //!   FMU at 40 µs and 10 µs communication steps (the default experiment, 80 ms, called
-//!   in-process through the exported `fmi2*` functions as an importer calls them), each with
+//!   through the exported `fmi2*` functions as an importer calls them, each run in a
+//!   process of its own, as an importer's, whose heap has not grown before), each with
 //!   its error against a fixed-step reference of Δt = 0.0005 (a quarter of the paper's);
 //!   `--tolerance T` sets the adaptive steps' tolerance (default 1e-3, the parameter's);
 //! - accuracy per cost (`--accuracy-only` runs this section alone): for the paper's upwind
@@ -78,6 +79,23 @@ struct Args {
     /// default).
     #[arg(long)]
     tolerance: Option<f64>,
+    /// Internal: run one FMU case of the real-time section from this unpacked FMU and print
+    /// its result as JSON (the section runs each FMU case in a process of its own, as an
+    /// importer's, whose allocator has not grown its heap before).
+    #[arg(long, hide = true)]
+    fmu_dir: Option<std::path::PathBuf>,
+    /// Internal: the case's communication step [s].
+    #[arg(long, hide = true)]
+    fmu_step: Option<f64>,
+    /// Internal: the case's tolerance, for adaptive steps.
+    #[arg(long, hide = true)]
+    fmu_tolerance: Option<f64>,
+    /// Internal: with `output_interpolation` = 1.
+    #[arg(long, hide = true)]
+    fmu_interpolate: bool,
+    /// Internal: reading every Real output after each step.
+    #[arg(long, hide = true)]
+    fmu_every_output: bool,
 }
 
 /// Counts over a run.
@@ -365,6 +383,51 @@ fn rust_run(mut bearing: Bearing, span: f64) -> RustRun {
     (start.elapsed().as_secs_f64(), bearing, path)
 }
 
+/// [`fmu_run`] in a process of its own (this benchmark again, with the hidden `--fmu-*`
+/// arguments): the allocator starts from nothing, as in an importer that loads the FMU,
+/// not from the heap the benchmark's earlier sections have grown.
+fn fmu_run_in_process(
+    dir: &std::path::Path,
+    step: f64,
+    adaptive: Option<f64>,
+    interpolate: bool,
+    every_output: bool,
+) -> FmuRun {
+    let mut command = std::process::Command::new(std::env::current_exe().expect("this program"));
+    command
+        .arg("--fmu-dir")
+        .arg(dir)
+        .arg("--fmu-step")
+        .arg(step.to_string());
+    if let Some(tolerance) = adaptive {
+        command.arg("--fmu-tolerance").arg(tolerance.to_string());
+    }
+    if interpolate {
+        command.arg("--fmu-interpolate");
+    }
+    if every_output {
+        command.arg("--fmu-every-output");
+    }
+    let output = command.output().expect("the FMU case's process");
+    assert!(
+        output.status.success(),
+        "the FMU case failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let result: Value = serde_json::from_slice(&output.stdout).expect("the FMU case's JSON");
+    let samples = result["samples"]
+        .as_array()
+        .expect("samples")
+        .iter()
+        .map(|p| (p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+        .collect();
+    (
+        result["wall"].as_f64().expect("wall"),
+        result["steps"].as_u64().expect("steps"),
+        samples,
+    )
+}
+
 /// The FMU of the default bundle, instantiated in-process through the exported C functions:
 /// the default experiment (0 to 80 ms, the inputs at their start values) in communication
 /// steps of `step` seconds, reading x and y after each (with `every_output`, every Real
@@ -567,7 +630,7 @@ fn realtime_section(repeats: usize, tolerance: f64) -> (Value, Vec<String>) {
         ] {
             let mut runs: Vec<FmuRun> = (0..repeats.max(1))
                 .map(|_| {
-                    fmu_run(
+                    fmu_run_in_process(
                         &dir,
                         step,
                         adaptive.then_some(tolerance),
@@ -718,6 +781,21 @@ fn accuracy_section(repeats: usize) -> (Value, Vec<String>) {
 
 fn main() {
     let args = Args::parse();
+    if let Some(dir) = &args.fmu_dir {
+        let step = args.fmu_step.expect("--fmu-step with --fmu-dir");
+        let (wall, steps, samples) = fmu_run(
+            dir,
+            step,
+            args.fmu_tolerance,
+            args.fmu_interpolate,
+            args.fmu_every_output,
+        );
+        println!(
+            "{}",
+            json!({ "wall": wall, "steps": steps, "samples": samples })
+        );
+        return;
+    }
     if args.realtime_only {
         let (json, lines) = realtime_section(
             args.repeats,
