@@ -401,4 +401,15 @@ fn fresh_inputs_equal_to_the_films_journal_leave_the_film_force_as_it_is() {
     let (cxx, cyx) = (inst.real("cxx"), inst.real("cyx"));
     assert!((moved[0] - (film[0] - cxx * dv)).abs() <= 1e-9 * film[0].abs().max(1.0));
     assert!((moved[1] - (film[1] - cyx * dv)).abs() <= 1e-9 * film[1].abs().max(1.0));
+    // A read that names a force twice, first after the inputs are set again, gets it with
+    // the feedthrough added once: the same bits.
+    assert_eq!(
+        inst.set_reals(&[("x", end), ("y", y), ("vx", path_velocity + dv)]),
+        Status::fmi2OK
+    );
+    let twice = inst.reals(&["force_x", "force_x", "force_y"]);
+    assert_eq!(
+        twice.iter().map(|f| f.to_bits()).collect::<Vec<_>>(),
+        [moved[0], moved[0], moved[1]].map(f64::to_bits)
+    );
 }

@@ -569,16 +569,19 @@ impl<M: Model> Instance<M> {
             computed.current = vec![false; self.sim.values.len()];
         }
         computed.missing.clear();
-        let stale = |vr: u32| {
-            table.variables()[vr as usize].causality.is_computed() && !computed.current[vr as usize]
+        // Each stale computed variable once (marked current as it is taken: a variable
+        // asked for twice is evaluated once).
+        let mut take = |vr: u32| {
+            if table.variables()[vr as usize].causality.is_computed()
+                && !computed.current[vr as usize]
+            {
+                computed.current[vr as usize] = true;
+                computed.missing.push(vr);
+            }
         };
         match vrs {
-            Some(vrs) => computed
-                .missing
-                .extend(vrs.iter().copied().filter(|&vr| stale(vr))),
-            None => computed
-                .missing
-                .extend((0..table.variables().len() as u32).filter(|&vr| stale(vr))),
+            Some(vrs) => vrs.iter().for_each(|&vr| take(vr)),
+            None => (0..table.variables().len() as u32).for_each(take),
         }
         if computed.missing.is_empty() {
             return Ok(());
@@ -587,9 +590,6 @@ impl<M: Model> Instance<M> {
         self.sim
             .model
             .evaluate(&self.sim.values, wanted, &mut computed.values);
-        for &vr in &computed.missing {
-            computed.current[vr as usize] = true;
-        }
         Ok(())
     }
 
