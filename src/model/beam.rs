@@ -112,7 +112,11 @@ impl BeamOperator {
 
     /// Calls `add(j, var, value)` with the parts of the residual rows: a(w, N) + ∫N(p−1)dx
     /// − f₀N(0) for the free test functions N, and w_j for the constrained rows.
-    /// `w(j, var)` gives w_j (var = Deflection) and w'_j (var = Slope).
+    /// `w(j, var)` gives w_j (var = Deflection) and w'_j (var = Slope). Inlined into the
+    /// residual's evaluation, whose closures it calls per entry (left to the optimiser, the
+    /// call stayed or went with unrelated changes elsewhere in the crate: 7 % of the l = 65
+    /// orbit).
+    #[inline(always)]
     pub fn residual(
         &self,
         w: impl Fn(usize, NodeVar) -> f64,
