@@ -40,8 +40,8 @@ fn a_restored_adaptive_run_steps_on_bit_for_bit() {
 }
 
 /// A detached copy (no solver work space, as the FMU keeps the start of a step it may go
-/// back to) encodes as the original does, and attached again steps on bit for bit, with
-/// adaptive and with fixed steps, through contact changes.
+/// back to) encodes as the original does, and attached again, or stepped as it is, steps on
+/// bit for bit, with adaptive and with fixed steps, through contact changes.
 #[test]
 fn a_detached_copy_attached_again_steps_on_bit_for_bit() {
     for step_control in [StepControl::Adaptive, StepControl::Fixed] {
@@ -54,11 +54,14 @@ fn a_detached_copy_attached_again_steps_on_bit_for_bit() {
         let detached = original.detached();
         assert_eq!(detached.to_bytes(), original.to_bytes());
         assert_eq!(detached.shaft(), original.shaft());
+        // Attached, or stepped as it is (it attaches itself).
+        let mut stepped = detached.clone();
         let mut attached = detached.attached();
-        for b in [&mut original, &mut attached] {
+        for b in [&mut original, &mut attached, &mut stepped] {
             b.advance_to(1.5).unwrap();
         }
         assert_eq!(bits(&original), bits(&attached), "{step_control:?}");
+        assert_eq!(bits(&original), bits(&stepped), "{step_control:?}");
         assert_eq!(original.steps(), attached.steps());
         assert!(original.contact_changes() >= 2, "{step_control:?}");
         assert_eq!(original.contact_changes(), attached.contact_changes());

@@ -434,8 +434,9 @@ impl Bearing {
     /// the record of what the carried-over factors were formed from, but not the factors
     /// (about a tenth of what [`Clone::clone`] copies at the paper's mesh, whose fresh
     /// allocations may each fault in new pages). It answers every
-    /// query about the state (outputs, snapshots by [`Bearing::encode`]); to step it again,
-    /// [`Bearing::attached`] forms the factors again. The FMU keeps the start of an internal
+    /// query about the state (outputs, snapshots by [`Bearing::encode`]); its first step
+    /// forms the factors again first (or [`Bearing::attached`] does). The FMU keeps the
+    /// start of an internal
     /// step it may go back to this way (docs/interface.md §4).
     pub fn detached(&self) -> Bearing {
         Bearing {
@@ -449,7 +450,7 @@ impl Bearing {
             last: self.last,
             history: self.history.clone(),
             linearisation: self.linearisation.clone(),
-            work: step::Workspace::new_empty(),
+            work: step::Workspace::detached_from(&self.work),
             journal_path: self.journal_path,
             next_step: self.next_step,
             smooth: self.smooth,
@@ -461,11 +462,19 @@ impl Bearing {
     /// A [`Bearing::detached`] copy made ready to step: its work space made and the
     /// carried-over factors formed again from their record, so that it steps on bit for bit
     /// as the bearing it was detached from (as a state restored by [`Bearing::decode`]
-    /// does).
+    /// does). A detached bearing asked to step does this first itself; profiling stays on
+    /// if it was, its times counted afresh.
     pub fn attached(mut self) -> Bearing {
-        self.work = step::Workspace::new(&self.disc);
-        self.refactor();
+        self.attach();
         self
+    }
+
+    /// [`Bearing::attached`] in place.
+    fn attach(&mut self) {
+        let profiling = self.work.profile().is_some();
+        self.work = step::Workspace::new(&self.disc);
+        self.work.set_profiling(profiling);
+        self.refactor();
     }
 
     /// A bearing in a given state at time 0: `state` laid out by [`Layout`] (for example

@@ -442,6 +442,10 @@ impl Bearing {
         report: &mut StepReport,
         locate: Option<f64>,
     ) -> Result<Solved, Failure> {
+        if self.work.is_empty() {
+            // A detached bearing: its work space and factors first.
+            self.attach();
+        }
         let p = &self.disc.params;
         let (max_passes, reuse_jacobian, contact_tolerance) = (
             p.max_active_set_passes,
@@ -652,6 +656,20 @@ impl Workspace {
     }
 
     /// A placeholder holding no storage, while the real one is lent out.
+    /// An empty work space that remembers whether `of` was profiling: what a
+    /// [`Bearing::detached`] copy holds.
+    pub(super) fn detached_from(of: &Workspace) -> Self {
+        let mut empty = Self::new_empty();
+        empty.profile = of.profile.map(|_| SolverProfile::default());
+        empty
+    }
+
+    /// Whether this is an empty work space (a detached bearing's), which must be made
+    /// again before a step.
+    pub(super) fn is_empty(&self) -> bool {
+        self.update.is_empty()
+    }
+
     pub(super) fn new_empty() -> Self {
         Workspace {
             system: BorderedSystem::new(&[], 0, 0, 0),
