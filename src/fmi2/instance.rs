@@ -339,12 +339,25 @@ struct Computed {
     current: Vec<bool>,
     /// Work space: the variables a read needs evaluated.
     missing: Vec<u32>,
+    /// The computed variables of each evaluation group ([`Model::evaluation_group`]), and
+    /// the group of each variable (by value reference, [`Computed::NOT_COMPUTED`] for
+    /// parameters and inputs; made at the first read).
+    groups: Vec<Vec<u32>>,
+    group_of: Vec<u32>,
+    /// How many variables are computed.
+    count: usize,
+    /// Every computed variable is current (the last evaluation was of all of them).
+    all_current: bool,
 }
 
 impl Computed {
+    /// The group of a variable that is not computed.
+    const NOT_COMPUTED: u32 = u32::MAX;
+
     /// Nothing is current any more.
     fn invalidate(&mut self) {
         self.current.fill(false);
+        self.all_current = false;
     }
 }
 
@@ -561,35 +574,99 @@ impl<M: Model> Instance<M> {
     /// Makes the computed variables among `vrs` (all, if `None`) current: the model
     /// evaluates those that are not.
     fn ensure_computed(&mut self, vrs: Option<&[u32]>) -> Result<(), Failure> {
-        self.ensure_initialized()?;
         let table = &self.template.info().variables;
         let computed = &mut self.computed;
         if computed.values.len() != self.sim.values.len() {
             computed.values = self.sim.values.clone();
             computed.current = vec![false; self.sim.values.len()];
         }
+        if computed.group_of.len() != self.sim.values.len() {
+            // The group of each computed variable; NOT_COMPUTED for the others.
+            computed.group_of = table
+                .variables()
+                .iter()
+                .enumerate()
+                .map(|(vr, v)| {
+                    if v.causality.is_computed() {
+                        self.sim.model.evaluation_group(vr as u32)
+                    } else {
+                        Computed::NOT_COMPUTED
+                    }
+                })
+                .collect();
+            let count = computed
+                .group_of
+                .iter()
+                .filter(|&&g| g != Computed::NOT_COMPUTED)
+                .max()
+                .map_or(0, |&g| g as usize + 1);
+            computed.groups = vec![Vec::new(); count];
+            for (vr, &g) in computed.group_of.iter().enumerate() {
+                if g != Computed::NOT_COMPUTED {
+                    computed.groups[g as usize].push(vr as u32);
+                }
+            }
+            computed.count = computed.groups.iter().map(Vec::len).sum();
+        }
+        // A read of half the computed variables or more evaluates them all at once (the
+        // bookkeeping by variable would cost more than it saves; a variable named twice
+        // counts twice).
+        let asked = |vrs: &[u32]| {
+            vrs.iter()
+                .filter(|&&vr| computed.group_of[vr as usize] != Computed::NOT_COMPUTED)
+                .count()
+        };
+        if vrs.is_none_or(|vrs| 2 * asked(vrs) >= computed.count) {
+            if computed.all_current {
+                return Ok(());
+            }
+            self.ensure_initialized()?;
+            let computed = &mut self.computed;
+            self.sim
+                .model
+                .evaluate(&self.sim.values, None, &mut computed.values);
+            computed.current.fill(true);
+            computed.all_current = true;
+            return Ok(());
+        }
         computed.missing.clear();
-        // Each stale computed variable once (marked current as it is taken: a variable
-        // asked for twice is evaluated once).
+        // The stale groups of the variables asked for, each variable once (marked current as
+        // it is taken: a variable asked for twice is evaluated once).
+        let Computed {
+            current,
+            missing,
+            groups,
+            group_of,
+            ..
+        } = computed;
         let mut take = |vr: u32| {
-            if table.variables()[vr as usize].causality.is_computed()
-                && !computed.current[vr as usize]
-            {
-                computed.current[vr as usize] = true;
-                computed.missing.push(vr);
+            let group = group_of[vr as usize];
+            if group != Computed::NOT_COMPUTED && !current[vr as usize] {
+                for &member in &groups[group as usize] {
+                    if !current[member as usize] {
+                        current[member as usize] = true;
+                        missing.push(member);
+                    }
+                }
             }
         };
-        match vrs {
-            Some(vrs) => vrs.iter().for_each(|&vr| take(vr)),
-            None => (0..table.variables().len() as u32).for_each(take),
-        }
+        vrs.unwrap_or_default().iter().for_each(|&vr| take(vr));
         if computed.missing.is_empty() {
             return Ok(());
         }
-        let wanted = vrs.is_some().then_some(computed.missing.as_slice());
-        self.sim
-            .model
-            .evaluate(&self.sim.values, wanted, &mut computed.values);
+        if let Err(failure) = self.ensure_initialized() {
+            // Nothing was evaluated.
+            for &vr in &self.computed.missing {
+                self.computed.current[vr as usize] = false;
+            }
+            return Err(failure);
+        }
+        let computed = &mut self.computed;
+        self.sim.model.evaluate(
+            &self.sim.values,
+            Some(&computed.missing),
+            &mut computed.values,
+        );
         Ok(())
     }
 

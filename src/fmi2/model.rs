@@ -134,11 +134,22 @@ pub trait Model: Clone {
     ) -> Result<(), String>;
 
     /// Writes the values of the computed variables (outputs and calculated parameters)
-    /// `wanted` (every one when `None`) into `out`, by value reference; it may write other
-    /// computed variables too, and leaves the other entries alone. Called after
-    /// [`Model::initialize`], with the values current (fmi2GetReal and its kin ask only for
-    /// what they read, so that an importer pays for the outputs it reads).
+    /// `wanted` (every one when `None`; each at most once, not current, and computed) into
+    /// `out`, by value reference; it may write other computed variables too, and leaves the
+    /// other entries alone. Called after [`Model::initialize`], with the values current
+    /// (fmi2GetReal and its kin ask only for what they read, so that an importer pays for
+    /// the outputs it reads).
     fn evaluate(&self, values: &[Scalar], wanted: Option<&[u32]>, out: &mut [Scalar]);
+
+    /// The evaluation group of computed variable `vr`: a read that needs one variable of a
+    /// group has [`Model::evaluate`] evaluate every variable of it, and keeps them all, so
+    /// that variables that share their work (a shell's outputs, say) are evaluated together
+    /// however they are read. By default every computed variable is in one group: the first
+    /// read after a change evaluates them all.
+    fn evaluation_group(&self, vr: u32) -> u32 {
+        let _ = vr;
+        0
+    }
 
     /// Advances by one communication step with the current input values.
     fn do_step(&mut self, values: &[Scalar], clock: &StepClock, log: &dyn Log) -> StepOutcome;

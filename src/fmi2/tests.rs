@@ -136,6 +136,11 @@ impl Model for Integrator {
         out[STEPS as usize] = Scalar::Integer(self.steps);
     }
 
+    /// y and the step count (the state) in one group, `doubled` in another.
+    fn evaluation_group(&self, vr: u32) -> u32 {
+        u32::from(vr == DOUBLED)
+    }
+
     fn do_step(&mut self, values: &[Scalar], clock: &StepClock, log: &dyn Log) -> StepOutcome {
         let gain = values[GAIN as usize].as_f64();
         if gain == 666.0 {
@@ -241,8 +246,10 @@ fn values_are_checked_by_type_causality_and_phase() {
     );
 }
 
-/// A read evaluates only the computed variables it reads that are not current, once: the
-/// model is asked for exactly those; a step, a set and a reset make every value stale again.
+/// A read evaluates only the evaluation groups of the computed variables it reads that are
+/// not current, once: the model is asked for exactly those groups' variables; a read of half
+/// the computed variables or more evaluates them all; a step, a set and a reset make every
+/// value stale again.
 #[test]
 fn reads_evaluate_what_they_read_once_per_state() {
     let mut inst = started(0.0);
@@ -253,35 +260,40 @@ fn reads_evaluate_what_they_read_once_per_state() {
     inst.set(&[U], &[Scalar::Real(2.0)]).unwrap();
     assert_eq!(inst.do_step(0.0, 0.5), Ok(fmi2Status::fmi2OK));
     assert!(asked().is_empty(), "a step evaluates nothing itself");
+    // y brings its group: y and the step count, not `doubled`.
     assert_eq!(real(&mut inst, Y), 1.0);
-    assert_eq!(asked(), vec![Some(vec![Y])]);
+    assert_eq!(asked(), vec![Some(vec![Y, STEPS])]);
     assert_eq!(real(&mut inst, Y), 1.0);
-    assert!(asked().is_empty(), "y is current");
-    // A batch asks for what is stale in it, and not for parameters or inputs.
-    let got = inst.get(&[Y, STEPS], VarType::Integer);
-    assert!(got.is_err(), "y is not an Integer");
     assert_eq!(
         inst.get(&[STEPS], VarType::Integer).unwrap(),
         vec![Scalar::Integer(1)]
     );
-    assert_eq!(asked(), vec![Some(vec![STEPS])]);
+    assert!(asked().is_empty(), "y and steps are current");
+    // A batch asks for what is stale in it, and not for parameters or inputs.
+    let got = inst.get(&[Y, STEPS], VarType::Integer);
+    assert!(got.is_err(), "y is not an Integer");
     assert_eq!(
-        inst.get(&[U, Y], VarType::Real).unwrap()[1],
-        Scalar::Real(1.0)
+        inst.get(&[U, DOUBLED], VarType::Real).unwrap(),
+        vec![Scalar::Real(2.0), Scalar::Real(2.0)]
     );
-    assert!(asked().is_empty());
+    assert_eq!(asked(), vec![Some(vec![DOUBLED])]);
     // A set of an input: stale (y does not depend on u, but the cache does not know that).
     inst.set(&[U], &[Scalar::Real(4.0)]).unwrap();
     assert_eq!(real(&mut inst, Y), 1.0);
-    assert_eq!(asked(), vec![Some(vec![Y])]);
-    // A step: the new values, not the kept ones.
+    assert_eq!(asked(), vec![Some(vec![Y, STEPS])]);
+    // A step: the new values, not the kept ones; two of the three computed variables in one
+    // read: all of them at once, and then nothing more.
     assert_eq!(inst.do_step(0.5, 0.5), Ok(fmi2Status::fmi2OK));
-    assert_eq!(real(&mut inst, Y), 3.0);
+    assert_eq!(
+        inst.get(&[DOUBLED, Y], VarType::Real).unwrap(),
+        vec![Scalar::Real(2.0), Scalar::Real(3.0)]
+    );
+    assert_eq!(asked(), vec![None]);
     assert_eq!(
         inst.get(&[STEPS], VarType::Integer).unwrap(),
         vec![Scalar::Integer(2)]
     );
-    assert_eq!(asked(), vec![Some(vec![Y]), Some(vec![STEPS])]);
+    assert!(asked().is_empty());
     // A reset: the start values again.
     inst.reset().unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();

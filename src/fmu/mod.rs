@@ -106,6 +106,9 @@ pub struct BearingModel {
     at: f64,
     /// The inputs of the last step (NaN before the first), to tell whether they changed.
     last_inputs: InputValues,
+    /// Where each film station lies on the bearing's mesh, found at the first read of a
+    /// station (the mesh is fixed once the bearing is made; emptied when it is made again).
+    stations: std::cell::OnceCell<Vec<(usize, f64)>>,
 }
 
 /// What the steps need of the parameters, which are fixed once initialised: computed once
@@ -520,6 +523,7 @@ impl Model for BearingModel {
             ahead: None,
             at: 0.0,
             last_inputs: [f64::NAN; Input::ALL.len()],
+            stations: Default::default(),
         })
     }
 
@@ -619,6 +623,7 @@ impl Model for BearingModel {
             );
         }
         self.bearing = Some(bearing);
+        self.stations = Default::default();
         Ok(())
     }
 
@@ -639,6 +644,36 @@ impl Model for BearingModel {
                 )
             }
             None => self.evaluate_bearing(bearing, values, wanted, out),
+        }
+    }
+
+    /// The shaft's state and the counters; the forces on the journal; the film's minimum;
+    /// the friction; the coefficients; then each shell's outputs, and each shell's stations.
+    fn evaluation_group(&self, vr: u32) -> u32 {
+        let shells = self.bundle.config.shells as u32;
+        match self.bundle.quantities.get(vr as usize) {
+            Some(Quantity::Output(o)) => match o {
+                Output::X
+                | Output::Y
+                | Output::Vx
+                | Output::Vy
+                | Output::InternalSteps
+                | Output::NewtonIterations => 0,
+                Output::ForceX
+                | Output::ForceY
+                | Output::ContactForce
+                | Output::ContactForceX
+                | Output::ContactForceY => 1,
+                Output::MinFilm
+                | Output::MinFilmShell
+                | Output::MinFilmAngle
+                | Output::FilmAlarm => 2,
+                Output::FrictionTorque | Output::FrictionWork => 3,
+            },
+            Some(Quantity::Coefficient(_)) => 4,
+            Some(Quantity::Shell(i, _)) => 5 + *i as u32,
+            Some(Quantity::Station(i, _, _)) => 5 + shells + *i as u32,
+            _ => 0,
         }
     }
 
@@ -804,6 +839,7 @@ impl Model for BearingModel {
             ahead,
             at,
             last_inputs,
+            stations: Default::default(),
         })
     }
 }
@@ -884,10 +920,24 @@ impl BearingModel {
         out: &mut [Scalar],
     ) {
         let quantities = &self.bundle.quantities;
+        let stations = self.bundle.config.stations;
+        let located = || -> &[(usize, f64)] {
+            self.stations.get_or_init(|| {
+                let length = bearing.parameters().shell_length;
+                (0..stations)
+                    .map(|k| {
+                        bearing
+                            .mesh()
+                            .locate(variables::station_position(length, stations, k))
+                    })
+                    .collect()
+            })
+        };
         outputs::evaluate(
             bearing,
             quantities,
-            self.bundle.config.stations,
+            stations,
+            &located,
             self.reference.bearing_number,
             wanted,
             out,

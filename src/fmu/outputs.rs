@@ -4,7 +4,6 @@
 use crate::bearing::Bearing;
 use crate::fmi2::variables::Scalar;
 use crate::model::NodeVar;
-use std::cell::OnceCell;
 
 use super::variables::{Output, Quantity, ShellOutput, StationOutput, station_position};
 
@@ -20,66 +19,110 @@ struct ShellSnapshot {
     shell_contact: bool,
 }
 
+/// What a set of outputs needs computed: the shells' forces (for the totals), the film's
+/// minimum, the stations' places, and which shells' snapshots.
+#[derive(Default)]
+struct Needs {
+    forces: bool,
+    min: bool,
+    stations: bool,
+    shells: Vec<bool>,
+}
+
+impl Needs {
+    fn of(quantities: &[Quantity], shells: usize, wanted: Option<&[u32]>) -> Needs {
+        let Some(wanted) = wanted else {
+            return Needs {
+                forces: true,
+                min: true,
+                stations: true,
+                shells: vec![true; shells],
+            };
+        };
+        let mut needs = Needs {
+            shells: vec![false; shells],
+            ..Needs::default()
+        };
+        let mut note = |q: &Quantity| match q {
+            Quantity::Output(
+                Output::ForceX
+                | Output::ForceY
+                | Output::ContactForce
+                | Output::ContactForceX
+                | Output::ContactForceY,
+            ) => needs.forces = true,
+            Quantity::Output(
+                Output::MinFilm | Output::MinFilmShell | Output::MinFilmAngle | Output::FilmAlarm,
+            ) => needs.min = true,
+            Quantity::Shell(i, _) => needs.shells[*i] = true,
+            Quantity::Station(..) => needs.stations = true,
+            _ => {}
+        };
+        wanted.iter().for_each(|&vr| note(&quantities[vr as usize]));
+        needs
+    }
+}
+
 /// Writes the outputs and calculated parameters of `bearing` among `wanted` (value
 /// references; all when `None`) into `out`, following `quantities`; parameters and inputs
-/// are left alone. What an output needs (a shell's forces, the film's minimum, the
-/// stations' places on the mesh) is computed once, and only if a wanted output needs it.
-/// `reference_bearing_number` is Λ_ref, which converts the sliding work into joules.
-pub(super) fn evaluate(
+/// are left alone. What the wanted outputs need (the shells' forces, the film's minimum, a
+/// shell's snapshot, `located`: the stations' places on the mesh) is computed once first,
+/// and only that. `reference_bearing_number` is Λ_ref, which converts the sliding work into
+/// joules.
+pub(super) fn evaluate<'a>(
     bearing: &Bearing,
     quantities: &[Quantity],
     stations: usize,
+    located: &dyn Fn() -> &'a [(usize, f64)],
     reference_bearing_number: f64,
     wanted: Option<&[u32]>,
     out: &mut [Scalar],
 ) {
+    let needs = Needs::of(quantities, bearing.shells(), wanted);
     let scales = bearing.parameters().scales();
     let params = bearing.parameters();
     let limit = params.min_film_limit;
     let shell_length = params.shell_length;
     let shaft = bearing.shaft();
     let last = bearing.last_step();
-    let min = OnceCell::new();
-    let min = || *min.get_or_init(|| bearing.min_film());
-    // Where each station lies on the mesh, found once for all shells.
-    let located = OnceCell::new();
-    let located = |k: usize| {
-        located.get_or_init(|| {
-            (0..stations)
-                .map(|k| {
-                    bearing
-                        .mesh()
-                        .locate(station_position(shell_length, stations, k))
-                })
-                .collect::<Vec<(usize, f64)>>()
-        })[k]
+    let min = needs.min.then(|| bearing.min_film());
+    let located: &[(usize, f64)] = if needs.stations { located() } else { &[] };
+    let snapshot = |i: usize| {
+        let view = bearing.shell(i);
+        ShellSnapshot {
+            force: view.film_force(),
+            contact_force: view.contact_force(),
+            min_film: view.min_film().value,
+            forces: view.forces(),
+            spring_gap: view.spring_gap(),
+            shell_gap: view.shell_gap(),
+            spring_contact: view.spring_contact(),
+            shell_contact: view.shell_contact(),
+        }
     };
-    let shells: Vec<OnceCell<ShellSnapshot>> =
-        (0..bearing.shells()).map(|_| OnceCell::new()).collect();
-    let shell = |i: usize| {
-        shells[i].get_or_init(|| {
-            let view = bearing.shell(i);
-            ShellSnapshot {
-                force: view.film_force(),
-                contact_force: view.contact_force(),
-                min_film: view.min_film().value,
-                forces: view.forces(),
-                spring_gap: view.spring_gap(),
-                shell_gap: view.shell_gap(),
-                spring_contact: view.spring_contact(),
-                shell_contact: view.shell_contact(),
-            }
-        })
-    };
+    let shells: Vec<Option<ShellSnapshot>> = needs
+        .shells
+        .iter()
+        .enumerate()
+        .map(|(i, &needed)| needed.then(|| snapshot(i)))
+        .collect();
     // Bearing::film_force and Bearing::contact_force, summed the same way from the shells'.
-    let sum = |part: fn(&ShellSnapshot) -> [f64; 2]| {
-        (0..shells.len()).fold([0.0; 2], |acc, i| {
-            let f = part(shell(i));
-            [acc[0] + f[0], acc[1] + f[1]]
+    let (force, contact) = if needs.forces {
+        let part = |i: usize| match &shells[i] {
+            Some(s) => (s.force, s.contact_force),
+            None => {
+                let view = bearing.shell(i);
+                (view.film_force(), view.contact_force())
+            }
+        };
+        (0..shells.len()).fold(([0.0; 2], [0.0; 2]), |(f, c), i| {
+            let (fi, ci) = part(i);
+            ([f[0] + fi[0], f[1] + fi[1]], [c[0] + ci[0], c[1] + ci[1]])
         })
+    } else {
+        ([0.0; 2], [0.0; 2])
     };
-    let totals = OnceCell::new();
-    let totals = || *totals.get_or_init(|| (sum(|s| s.force), sum(|s| s.contact_force)));
+    let min = || min.expect("the minimum is computed when an output needs it");
     let count = |n: u64| Scalar::Integer(n.min(i32::MAX as u64) as i32);
     let real = Scalar::Real;
     let value = |quantity: &Quantity| -> Option<Scalar> {
@@ -94,20 +137,17 @@ pub(super) fn evaluate(
                 Output::Y => real(scales.length_to_si(shaft.y)),
                 Output::Vx => real(scales.velocity_to_si(shaft.u)),
                 Output::Vy => real(scales.velocity_to_si(shaft.v)),
-                Output::ForceX => real(scales.force_to_si(totals().0[0])),
-                Output::ForceY => real(scales.force_to_si(totals().0[1])),
+                Output::ForceX => real(scales.force_to_si(force[0])),
+                Output::ForceY => real(scales.force_to_si(force[1])),
                 Output::MinFilm => real(scales.length_to_si(min().value)),
                 Output::MinFilmShell => count(min().shell as u64 + 1),
                 Output::MinFilmAngle => real(min().angle),
                 Output::FilmAlarm => Scalar::Boolean(min().value < limit),
                 Output::InternalSteps => count(bearing.steps()),
                 Output::NewtonIterations => count(last.newton_iterations as u64),
-                Output::ContactForce => {
-                    let contact = totals().1;
-                    real(scales.force_to_si(contact[0].hypot(contact[1])))
-                }
-                Output::ContactForceX => real(scales.force_to_si(totals().1[0])),
-                Output::ContactForceY => real(scales.force_to_si(totals().1[1])),
+                Output::ContactForce => real(scales.force_to_si(contact[0].hypot(contact[1]))),
+                Output::ContactForceX => real(scales.force_to_si(contact[0])),
+                Output::ContactForceY => real(scales.force_to_si(contact[1])),
                 Output::FrictionTorque => {
                     real(scales.torque_to_si(bearing.friction_torque(), params.journal_radius))
                 }
@@ -118,7 +158,7 @@ pub(super) fn evaluate(
                 )),
             },
             Quantity::Shell(i, o) => {
-                let s = shell(i);
+                let s = shells[i].as_ref().expect("computed for its outputs");
                 match o {
                     ShellOutput::ForceX => real(scales.force_to_si(s.force[0])),
                     ShellOutput::ForceY => real(scales.force_to_si(s.force[1])),
@@ -140,9 +180,9 @@ pub(super) fn evaluate(
                 let view = bearing.shell(i);
                 real(match o {
                     StationOutput::Pressure => scales
-                        .pressure_to_si(view.interpolate_located(NodeVar::Pressure, located(k))),
+                        .pressure_to_si(view.interpolate_located(NodeVar::Pressure, located[k])),
                     StationOutput::Film => {
-                        scales.length_to_si(view.interpolate_located(NodeVar::Film, located(k)))
+                        scales.length_to_si(view.interpolate_located(NodeVar::Film, located[k]))
                     }
                     StationOutput::Angle => {
                         view.angle_at(station_position(shell_length, stations, k))
