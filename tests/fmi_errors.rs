@@ -571,6 +571,20 @@ fn bad_values_are_refused_with_the_value_and_the_range() {
             &["`frequency_scale` = -5"],
         );
         recover(&inst);
+        // A read in Initialization Mode builds the model; when it cannot, the read is an
+        // error, and so is the next one (no value that was never computed is returned).
+        assert_eq!(inst.set_real("cM", 1.0), Status::fmi2OK);
+        assert_eq!((a.fmi2EnterInitializationMode)(inst.c), Status::fmi2OK);
+        let x = fmu.vr("x");
+        let mut value = f64::NAN;
+        for _ in 0..2 {
+            assert_error(
+                &inst,
+                (a.fmi2GetReal)(inst.c, &x, 1, &mut value),
+                &["`cM`", "mean_clearance"],
+            );
+        }
+        recover(&inst);
     }
 }
 

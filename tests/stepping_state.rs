@@ -50,6 +50,7 @@ fn a_detached_copy_attached_again_steps_on_bit_for_bit() {
             ..Parameters::paper(65.0)
         })
         .unwrap();
+        original.set_profiling(true);
         original.advance_to(0.5).unwrap();
         let detached = original.detached();
         assert_eq!(detached.to_bytes(), original.to_bytes());
@@ -62,6 +63,15 @@ fn a_detached_copy_attached_again_steps_on_bit_for_bit() {
         }
         assert_eq!(bits(&original), bits(&attached), "{step_control:?}");
         assert_eq!(bits(&original), bits(&stepped), "{step_control:?}");
+        for copy in [&attached, &stepped] {
+            assert_eq!(original.steps(), copy.steps());
+            assert_eq!(original.contact_changes(), copy.contact_changes());
+            // Profiling stays on, its times counted from the copy's first step.
+            assert!(
+                copy.profile()
+                    .is_some_and(|p| p.residual > std::time::Duration::ZERO)
+            );
+        }
         assert_eq!(original.steps(), attached.steps());
         assert!(original.contact_changes() >= 2, "{step_control:?}");
         assert_eq!(original.contact_changes(), attached.contact_changes());

@@ -655,7 +655,6 @@ impl Workspace {
         (problem, update)
     }
 
-    /// A placeholder holding no storage, while the real one is lent out.
     /// An empty work space that remembers whether `of` was profiling: what a
     /// [`Bearing::detached`] copy holds.
     pub(super) fn detached_from(of: &Workspace) -> Self {
@@ -670,6 +669,7 @@ impl Workspace {
         self.update.is_empty()
     }
 
+    /// A placeholder holding no storage, while the real one is lent out.
     pub(super) fn new_empty() -> Self {
         Workspace {
             system: BorderedSystem::new(&[], 0, 0, 0),

@@ -588,7 +588,12 @@ impl<M: Model> Instance<M> {
                 .enumerate()
                 .map(|(vr, v)| {
                     if v.causality.is_computed() {
-                        self.sim.model.evaluation_group(vr as u32)
+                        let group = self.sim.model.evaluation_group(vr as u32);
+                        debug_assert!(
+                            (group as usize) < 4 * table.variables().len(),
+                            "evaluation group {group} of variable {vr}"
+                        );
+                        group
                     } else {
                         Computed::NOT_COMPUTED
                     }
@@ -651,22 +656,23 @@ impl<M: Model> Instance<M> {
             }
         };
         vrs.unwrap_or_default().iter().for_each(|&vr| take(vr));
+        // Current only once evaluated (a failure or a panic on the way leaves them stale).
+        for &vr in missing.iter() {
+            current[vr as usize] = false;
+        }
         if computed.missing.is_empty() {
             return Ok(());
         }
-        if let Err(failure) = self.ensure_initialized() {
-            // Nothing was evaluated.
-            for &vr in &self.computed.missing {
-                self.computed.current[vr as usize] = false;
-            }
-            return Err(failure);
-        }
+        self.ensure_initialized()?;
         let computed = &mut self.computed;
         self.sim.model.evaluate(
             &self.sim.values,
             Some(&computed.missing),
             &mut computed.values,
         );
+        for &vr in &computed.missing {
+            computed.current[vr as usize] = true;
+        }
         Ok(())
     }
 

@@ -144,8 +144,10 @@ pub trait Model: Clone {
     /// The evaluation group of computed variable `vr`: a read that needs one variable of a
     /// group has [`Model::evaluate`] evaluate every variable of it, and keeps them all, so
     /// that variables that share their work (a shell's outputs, say) are evaluated together
-    /// however they are read. By default every computed variable is in one group: the first
-    /// read after a change evaluates them all.
+    /// however they are read. Groups depend on the variable table alone (they are taken
+    /// once, at the first read) and are small numbers (below 4 times the number of
+    /// variables). By default every computed variable is in one group: the first read after
+    /// a change evaluates them all.
     fn evaluation_group(&self, vr: u32) -> u32 {
         let _ = vr;
         0

@@ -822,7 +822,9 @@ impl Model for BearingModel {
         if let Some(ahead) = &ahead {
             let consistent = ahead.start.shells() == self.bundle.config.shells
                 && ahead.start.time() == ahead.span[0]
-                && bearing.as_ref().is_some_and(|b| b.time() == ahead.span[1]);
+                && bearing.as_ref().is_some_and(|b| {
+                    b.time() == ahead.span[1] && b.mesh().nodes == ahead.start.mesh().nodes
+                });
             if !consistent {
                 return Err(CodecError::Invalid(
                     "the step past the communication point does not fit the bearing".into(),
