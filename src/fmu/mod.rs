@@ -106,8 +106,8 @@ pub struct BearingModel {
     at: f64,
     /// The inputs of the last step (NaN before the first), to tell whether they changed.
     last_inputs: InputValues,
-    /// Where each film station lies on the bearing's mesh, found at the first read of a
-    /// station (the mesh is fixed once the bearing is made; emptied when it is made again).
+    /// Where each film station lies on the bearing's mesh, found at the first evaluation
+    /// (the mesh is fixed once the bearing is made; emptied when it is made again).
     stations: std::cell::OnceCell<Vec<(usize, f64)>>,
 }
 
@@ -923,30 +923,28 @@ impl BearingModel {
     ) {
         let quantities = &self.bundle.quantities;
         let stations = self.bundle.config.stations;
-        let located = || -> &[(usize, f64)] {
-            self.stations.get_or_init(|| {
-                let length = bearing.parameters().shell_length;
-                (0..stations)
-                    .map(|k| {
-                        bearing
-                            .mesh()
-                            .locate(variables::station_position(length, stations, k))
-                    })
-                    .collect()
-            })
-        };
+        let located = self.stations.get_or_init(|| {
+            let length = bearing.parameters().shell_length;
+            (0..stations)
+                .map(|k| {
+                    bearing
+                        .mesh()
+                        .locate(variables::station_position(length, stations, k))
+                })
+                .collect()
+        });
         outputs::evaluate(
             bearing,
             quantities,
             stations,
-            &located,
+            located,
             self.reference.bearing_number,
             wanted,
             out,
         );
         let correction = std::cell::OnceCell::new();
         let correction = || *correction.get_or_init(|| self.feedthrough(values, bearing));
-        let mut visit = |vr: usize| {
+        let visit = |vr: usize| {
             let slot = &mut out[vr];
             match &quantities[vr] {
                 Quantity::Output(Output::ForceX) => {
@@ -966,10 +964,7 @@ impl BearingModel {
                 _ => {}
             }
         };
-        match wanted {
-            Some(wanted) => wanted.iter().for_each(|&vr| visit(vr as usize)),
-            None => (0..quantities.len()).for_each(visit),
-        }
+        outputs::each_wanted(wanted, quantities.len(), visit);
     }
 
     fn step_bearing(

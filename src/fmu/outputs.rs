@@ -20,12 +20,11 @@ struct ShellSnapshot {
 }
 
 /// What a set of outputs needs computed: the shells' forces (for the totals), the film's
-/// minimum, the stations' places, and which shells' snapshots.
+/// minimum, and which shells' snapshots.
 #[derive(Default)]
 struct Needs {
     forces: bool,
     min: bool,
-    stations: bool,
     shells: Vec<bool>,
 }
 
@@ -35,7 +34,6 @@ impl Needs {
             return Needs {
                 forces: true,
                 min: true,
-                stations: true,
                 shells: vec![true; shells],
             };
         };
@@ -55,7 +53,6 @@ impl Needs {
                 Output::MinFilm | Output::MinFilmShell | Output::MinFilmAngle | Output::FilmAlarm,
             ) => needs.min = true,
             Quantity::Shell(i, _) => needs.shells[*i] = true,
-            Quantity::Station(..) => needs.stations = true,
             _ => {}
         };
         wanted.iter().for_each(|&vr| note(&quantities[vr as usize]));
@@ -66,14 +63,14 @@ impl Needs {
 /// Writes the outputs and calculated parameters of `bearing` among `wanted` (value
 /// references; all when `None`) into `out`, following `quantities`; parameters and inputs
 /// are left alone. What the wanted outputs need (the shells' forces, the film's minimum, a
-/// shell's snapshot, `located`: the stations' places on the mesh) is computed once first,
-/// and only that. `reference_bearing_number` is Λ_ref, which converts the sliding work into
+/// shell's snapshot) is computed once first, and only that; `located` holds the stations'
+/// places on the mesh. `reference_bearing_number` is Λ_ref, which converts the sliding work into
 /// joules.
-pub(super) fn evaluate<'a>(
+pub(super) fn evaluate(
     bearing: &Bearing,
     quantities: &[Quantity],
     stations: usize,
-    located: &dyn Fn() -> &'a [(usize, f64)],
+    located: &[(usize, f64)],
     reference_bearing_number: f64,
     wanted: Option<&[u32]>,
     out: &mut [Scalar],
@@ -86,7 +83,6 @@ pub(super) fn evaluate<'a>(
     let shaft = bearing.shaft();
     let last = bearing.last_step();
     let min = needs.min.then(|| bearing.min_film());
-    let located: &[(usize, f64)] = if needs.stations { located() } else { &[] };
     let snapshot = |i: usize| {
         let view = bearing.shell(i);
         ShellSnapshot {
@@ -191,13 +187,18 @@ pub(super) fn evaluate<'a>(
             }
         })
     };
-    let mut write = |vr: usize| {
+    each_wanted(wanted, quantities.len(), |vr| {
         if let Some(v) = value(&quantities[vr]) {
             out[vr] = v;
         }
-    };
+    });
+}
+
+/// Calls `f` with each value reference `wanted` names, or with every one of the `count`
+/// when it is `None`.
+pub(super) fn each_wanted(wanted: Option<&[u32]>, count: usize, mut f: impl FnMut(usize)) {
     match wanted {
-        Some(wanted) => wanted.iter().for_each(|&vr| write(vr as usize)),
-        None => (0..quantities.len()).for_each(write),
+        Some(wanted) => wanted.iter().for_each(|&vr| f(vr as usize)),
+        None => (0..count).for_each(f),
     }
 }
