@@ -383,29 +383,35 @@ fn rust_run(mut bearing: Bearing, span: f64) -> RustRun {
     (start.elapsed().as_secs_f64(), bearing, path)
 }
 
+/// One FMU case of the real-time section.
+struct FmuCase {
+    /// The communication step [s].
+    step: f64,
+    /// Adaptive steps at this tolerance; fixed steps when `None`.
+    tolerance: Option<f64>,
+    /// `output_interpolation` = 1.
+    interpolate: bool,
+    /// Every Real output read after each step, not only x and y.
+    every_output: bool,
+}
+
 /// [`fmu_run`] in a process of its own (this benchmark again, with the hidden `--fmu-*`
 /// arguments): the allocator starts from nothing, as in an importer that loads the FMU,
 /// not from the heap the benchmark's earlier sections have grown.
-fn fmu_run_in_process(
-    dir: &std::path::Path,
-    step: f64,
-    adaptive: Option<f64>,
-    interpolate: bool,
-    every_output: bool,
-) -> FmuRun {
+fn fmu_run_in_process(dir: &std::path::Path, case: &FmuCase) -> FmuRun {
     let mut command = std::process::Command::new(std::env::current_exe().expect("this program"));
     command
         .arg("--fmu-dir")
         .arg(dir)
         .arg("--fmu-step")
-        .arg(step.to_string());
-    if let Some(tolerance) = adaptive {
+        .arg(case.step.to_string());
+    if let Some(tolerance) = case.tolerance {
         command.arg("--fmu-tolerance").arg(tolerance.to_string());
     }
-    if interpolate {
+    if case.interpolate {
         command.arg("--fmu-interpolate");
     }
-    if every_output {
+    if case.every_output {
         command.arg("--fmu-every-output");
     }
     let output = command.output().expect("the FMU case's process");
@@ -430,17 +436,17 @@ fn fmu_run_in_process(
 
 /// The FMU of the default bundle, instantiated in-process through the exported C functions:
 /// the default experiment (0 to 80 ms, the inputs at their start values) in communication
-/// steps of `step` seconds, reading x and y after each (with `every_output`, every Real
-/// output in the same call, as an importer that records them all does; the FMU evaluates
-/// an output only when it is read). Returns (wall seconds of the steps, internal steps,
-/// (x, y) in units of c every 40 µs).
-fn fmu_run(
-    dir: &std::path::Path,
-    step: f64,
-    adaptive: Option<f64>,
-    interpolate: bool,
-    every_output: bool,
-) -> FmuRun {
+/// steps of the case's `step` seconds, reading x and y after each (with `every_output`,
+/// every Real output in the same call, as an importer that records them all does; the FMU
+/// evaluates an output only when it is read). Returns (wall seconds of the steps, internal
+/// steps, (x, y) in units of c every 40 µs).
+fn fmu_run(dir: &std::path::Path, case: &FmuCase) -> FmuRun {
+    let &FmuCase {
+        step,
+        tolerance: adaptive,
+        interpolate,
+        every_output,
+    } = case;
     use shell_bearing::fmi2::functions::*;
     use shell_bearing::fmi2::model_description::from_xml;
     use shell_bearing::fmi2::resources::file_uri_of_path;
@@ -632,10 +638,12 @@ fn realtime_section(repeats: usize, tolerance: f64) -> (Value, Vec<String>) {
                 .map(|_| {
                     fmu_run_in_process(
                         &dir,
-                        step,
-                        adaptive.then_some(tolerance),
-                        interpolate,
-                        every_output,
+                        &FmuCase {
+                            step,
+                            tolerance: adaptive.then_some(tolerance),
+                            interpolate,
+                            every_output,
+                        },
                     )
                 })
                 .collect();
@@ -785,10 +793,12 @@ fn main() {
         let step = args.fmu_step.expect("--fmu-step with --fmu-dir");
         let (wall, steps, samples) = fmu_run(
             dir,
-            step,
-            args.fmu_tolerance,
-            args.fmu_interpolate,
-            args.fmu_every_output,
+            &FmuCase {
+                step,
+                tolerance: args.fmu_tolerance,
+                interpolate: args.fmu_interpolate,
+                every_output: args.fmu_every_output,
+            },
         );
         println!(
             "{}",
