@@ -23,10 +23,13 @@ fn perturbed(state: &[f64], mut seed: u64, relative: f64, floor: f64) -> Vec<f64
         .collect()
 }
 
-#[test]
-fn analytic_jacobian_matches_central_differences() {
+/// The paper's l = 120 start-up at J = 12 after 150 steps (with `scheme`), its
+/// discretisation and its old time level there, and the inputs of the step the checks take
+/// (a small sideways load on top of l).
+fn after_150_steps(scheme: CouetteScheme) -> (Bearing, Discretisation, OldLevel, StepInputs) {
     let mut bearing = Bearing::new(Parameters {
         intervals: 12,
+        couette_scheme: scheme,
         ..Parameters::paper(120.0)
     })
     .unwrap();
@@ -35,13 +38,19 @@ fn analytic_jacobian_matches_central_differences() {
     }
     let disc = bearing.discretisation().clone();
     let old = disc.old_level(bearing.state(), 19.0);
-    bearing.step().unwrap();
-    let x = perturbed(bearing.state(), 0x2545_f491_4f6c_dd1d, 1e-2, 0.1);
     let inputs = StepInputs {
         dt: 0.002,
         bearing_number: 19.0,
         load: [3.0, 120.0],
     };
+    (bearing, disc, old, inputs)
+}
+
+#[test]
+fn analytic_jacobian_matches_central_differences() {
+    let (mut bearing, disc, old, inputs) = after_150_steps(CouetteScheme::Upwind);
+    bearing.step().unwrap();
+    let x = perturbed(bearing.state(), 0x2545_f491_4f6c_dd1d, 1e-2, 0.1);
     let shells = disc.layout.shells;
     let combos = [
         ContactModes::all_closed(shells),
@@ -92,23 +101,8 @@ fn analytic_jacobian_matches_central_differences_with_the_journal_on_the_asperit
 
 #[test]
 fn analytic_jacobian_matches_central_differences_with_the_second_order_couette_flux() {
-    let mut bearing = Bearing::new(Parameters {
-        intervals: 12,
-        couette_scheme: CouetteScheme::SecondOrder,
-        ..Parameters::paper(120.0)
-    })
-    .unwrap();
-    for _ in 0..150 {
-        bearing.step().unwrap();
-    }
-    let disc = bearing.discretisation().clone();
-    let old = disc.old_level(bearing.state(), 19.0);
+    let (bearing, disc, old, inputs) = after_150_steps(CouetteScheme::SecondOrder);
     let x = perturbed(bearing.state(), 0x2545_f491_4f6c_dd1d, 1e-2, 0.1);
-    let inputs = StepInputs {
-        dt: 0.002,
-        bearing_number: 19.0,
-        load: [3.0, 120.0],
-    };
     compare(
         &disc,
         &x,
