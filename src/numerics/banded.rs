@@ -490,7 +490,9 @@ impl<T: Scalar> Interleaved<T> {
 
     /// The forward and back substitutions on `work`. With `KL` = kl and `KV` = kl + ku the
     /// rows whose reach is the whole band run in fixed-length arrays (which the compiler
-    /// unrolls lane by lane); `KV` = 0 runs every row by the general loop. The arithmetic is
+    /// unrolls lane by lane), and the back substitution takes them two at a time (each row
+    /// above read and written once for both: 4.9 → 4.3 µs a solve of the bearing's blocks,
+    /// docs/performance.md); `KV` = 0 runs every row by the general loop. The arithmetic is
     /// the same either way.
     #[inline(always)]
     fn substitute<const KL: usize, const KV: usize>(&mut self) {
@@ -541,18 +543,39 @@ impl<T: Scalar> Interleaved<T> {
                 );
             }
         }
-        for k in (0..n).rev() {
-            let mut bk = w[k];
-            for (v, &inverse) in bk.iter_mut().zip(&self.inverse_diagonal[k]) {
+        let scaled = |b: [T; LANES], k: usize| {
+            let mut b = b;
+            for (v, &inverse) in b.iter_mut().zip(&self.inverse_diagonal[k]) {
                 *v *= inverse;
             }
-            w[k] = bk;
+            b
+        };
+        let mut k = n;
+        while k > 0 {
+            k -= 1;
             let col = k * ld + kv;
-            if fixed && k >= KV {
-                let m: &[[T; LANES]; KV] = self.data[col - KV..col].try_into().expect("KV entries");
-                let t: &mut [[T; LANES]; KV] = (&mut w[k - KV..k]).try_into().expect("KV entries");
-                axpy_fixed(t, m, &bk);
+            if fixed && k > KV {
+                // Rows k and k − 1 at once: each row above them is read and written once for
+                // both, x_k's term subtracted first and then x_{k−1}'s, as row by row.
+                let upper: &[[T; LANES]; KV] =
+                    self.data[col - KV..col].try_into().expect("KV entries");
+                let next: &[[T; LANES]; KV] = self.data[col - ld - KV..col - ld]
+                    .try_into()
+                    .expect("KV entries");
+                let xk = scaled(w[k], k);
+                w[k] = xk;
+                let xj = scaled(msub(w[k - 1], upper[KV - 1], xk), k - 1);
+                w[k - 1] = xj;
+                let t: &mut [[T; LANES]; KV] =
+                    (&mut w[k - 1 - KV..k - 1]).try_into().expect("KV entries");
+                t[0] = msub(t[0], next[0], xj);
+                for r in 1..KV {
+                    t[r] = msub(msub(t[r], upper[r - 1], xk), next[r], xj);
+                }
+                k -= 1;
             } else {
+                let bk = scaled(w[k], k);
+                w[k] = bk;
                 let reach = kv.min(k);
                 axpy_lanes(&mut w[k - reach..k], &self.data[col - reach..col], &bk);
             }
@@ -819,7 +842,15 @@ mod tests {
     #[test]
     fn interleaved_lanes_are_the_single_factorisations() {
         let mut seed = 1234;
-        for &(n, kl, ku) in &[(40, 5, 3), (164, 5, 7), (164, 7, 5), (9, 2, 2), (30, 1, 0)] {
+        for &(n, kl, ku) in &[
+            (40, 5, 3),
+            (164, 5, 7),
+            (41, 5, 7),
+            (14, 5, 7),
+            (164, 7, 5),
+            (9, 2, 2),
+            (30, 1, 0),
+        ] {
             let matrices: Vec<BandMatrix> = (0..LANES)
                 .map(|_| random_band(n, kl, ku, &mut seed).0)
                 .collect();
