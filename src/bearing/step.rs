@@ -162,10 +162,11 @@ pub(super) enum Solved {
 }
 
 /// Whether factors formed at step `formed` serve a step `dt`: with fixed steps only the same
-/// step (the factors are then exact as before); with adaptive steps any step within a factor
-/// [`REUSE_RATIO`] of it, Newton's contraction test deciding whether they still converge.
+/// step (the factors are then exact as before); with adaptive steps a step down to
+/// 1/[`REUSE_RATIO`] of it and up to [`LONGER_REUSE`] times it, Newton's contraction test
+/// deciding whether they still converge.
 fn serves(formed: f64, dt: f64, adaptive: bool) -> bool {
-    formed == dt || (adaptive && dt <= REUSE_RATIO * formed && formed <= REUSE_RATIO * dt)
+    formed == dt || (adaptive && dt <= LONGER_REUSE * formed && formed <= REUSE_RATIO * dt)
 }
 
 /// With adaptive steps Newton stops once its error is below this share of the local error
@@ -176,6 +177,14 @@ const NEWTON_SHARE: f64 = 0.1;
 
 /// See [`serves`].
 const REUSE_RATIO: f64 = 2.0;
+
+/// See [`serves`]. Factors formed at a shorter step than the one to take seldom serve it:
+/// on the l = 65 orbit, 208 of the 212 solves that started with factors of a step more than
+/// 1.05 times shorter renewed them for slow contraction, after iterations spent in vain,
+/// against 30 of 1 551 with factors of a step up to twice as long (docs/performance.md,
+/// item 14). The margin above 1 admits the last-bit differences of equal steps landing on
+/// a time; when the controller asks for a longer step it asks for at least 1.5 times the last.
+const LONGER_REUSE: f64 = 1.05;
 
 /// Why a residual or a factorisation could not be computed.
 #[derive(Debug, Clone, PartialEq)]
