@@ -41,7 +41,10 @@
 //! (Illinois) on the step length from the root of the quadratic through the contact's force
 //! or gap at the state before, the start and the end, until it ends where that force
 //! (touching) or gap (open) is in [−contact_tolerance, 10⁻⁶]: the contact changes mode at
-//! that boundary, and the next step runs in the new mode from its start. A contact within
+//! that boundary, and the next step runs in the new mode from its start, no longer than the
+//! located step (the estimates so far measured the old mode's dynamics; asking for the
+//! proposal instead, the step after a change was rejected 61 times in the l = 65 orbit's
+//! 79 changes, docs/performance.md item 15). A contact within
 //! 10⁻⁶ of its switch at the start of a step switches in that step (the active set as
 //! before).
 //!
@@ -183,6 +186,12 @@ impl Bearing {
             report.dt = taken;
             report.error = error.map(|(e, _)| e);
             self.next_step = self.propose(desired, dt, error);
+            if change.is_some() {
+                // The next step runs in the new mode, whose dynamics no estimate has seen:
+                // it asks for no more than the step that ended at the change (the controller
+                // lengthens it from there once an estimate in the new mode allows).
+                self.next_step = self.next_step.min(taken);
+            }
             if let Some((e, _)) = error {
                 self.previous_error = Some((e, dt));
             }
