@@ -189,7 +189,8 @@ impl Bearing {
             if change.is_some() {
                 // The next step runs in the new mode, whose dynamics no estimate has seen:
                 // it asks for no more than the step that ended at the change (the controller
-                // lengthens it from there once an estimate in the new mode allows).
+                // lengthens it from there once an estimate in the new mode allows; the
+                // shortest step, `min_step`, still bounds it from below).
                 self.next_step = self.next_step.min(taken);
             }
             if let Some((e, _)) = error {

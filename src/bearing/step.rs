@@ -183,7 +183,7 @@ const REUSE_RATIO: f64 = 2.0;
 /// 1.05 times shorter renewed them for slow contraction, after iterations spent in vain,
 /// against 30 of 1 551 with factors of a step up to twice as long (docs/performance.md,
 /// item 14). The margin above 1 admits the last-bit differences of equal steps landing on
-/// a time; when the controller asks for a longer step it asks for at least 1.5 times the last.
+/// a time; a step the controller lengthens of its own accord grows by at least 1.5.
 const LONGER_REUSE: f64 = 1.05;
 
 /// Why a residual or a factorisation could not be computed.
