@@ -652,23 +652,11 @@ impl Model for BearingModel {
     fn evaluation_group(&self, vr: u32) -> u32 {
         let shells = self.bundle.config.shells as u32;
         match self.bundle.quantities.get(vr as usize) {
-            Some(Quantity::Output(o)) => match o {
-                Output::X
-                | Output::Y
-                | Output::Vx
-                | Output::Vy
-                | Output::InternalSteps
-                | Output::NewtonIterations => 0,
-                Output::ForceX
-                | Output::ForceY
-                | Output::ContactForce
-                | Output::ContactForceX
-                | Output::ContactForceY => 1,
-                Output::MinFilm
-                | Output::MinFilmShell
-                | Output::MinFilmAngle
-                | Output::FilmAlarm => 2,
-                Output::FrictionTorque | Output::FrictionWork => 3,
+            Some(Quantity::Output(o)) => match outputs::Source::of(*o) {
+                outputs::Source::State => 0,
+                outputs::Source::Forces => 1,
+                outputs::Source::MinFilm => 2,
+                outputs::Source::Friction => 3,
             },
             Some(Quantity::Coefficient(_)) => 4,
             Some(Quantity::Shell(i, _)) => 5 + *i as u32,

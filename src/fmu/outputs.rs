@@ -19,6 +19,44 @@ struct ShellSnapshot {
     shell_contact: bool,
 }
 
+/// The part of a bearing's evaluation a bearing-wide output is taken from. Outputs of one
+/// source share its work: [`evaluate`] computes a source once for all the outputs it serves,
+/// and the FMU evaluates them together (its evaluation groups).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Source {
+    /// The shaft's state and the step counters.
+    State,
+    /// The forces on the journal, summed over the shells.
+    Forces,
+    /// The film's minimum over the bearing.
+    MinFilm,
+    /// The friction.
+    Friction,
+}
+
+impl Source {
+    /// The source of `output`.
+    pub(super) fn of(output: Output) -> Source {
+        match output {
+            Output::X
+            | Output::Y
+            | Output::Vx
+            | Output::Vy
+            | Output::InternalSteps
+            | Output::NewtonIterations => Source::State,
+            Output::ForceX
+            | Output::ForceY
+            | Output::ContactForce
+            | Output::ContactForceX
+            | Output::ContactForceY => Source::Forces,
+            Output::MinFilm | Output::MinFilmShell | Output::MinFilmAngle | Output::FilmAlarm => {
+                Source::MinFilm
+            }
+            Output::FrictionTorque | Output::FrictionWork => Source::Friction,
+        }
+    }
+}
+
 /// What a set of outputs needs computed: the shells' forces (for the totals), the film's
 /// minimum, and which shells' snapshots.
 #[derive(Default)]
@@ -42,16 +80,11 @@ impl Needs {
             ..Needs::default()
         };
         let mut note = |q: &Quantity| match q {
-            Quantity::Output(
-                Output::ForceX
-                | Output::ForceY
-                | Output::ContactForce
-                | Output::ContactForceX
-                | Output::ContactForceY,
-            ) => needs.forces = true,
-            Quantity::Output(
-                Output::MinFilm | Output::MinFilmShell | Output::MinFilmAngle | Output::FilmAlarm,
-            ) => needs.min = true,
+            Quantity::Output(o) => match Source::of(*o) {
+                Source::Forces => needs.forces = true,
+                Source::MinFilm => needs.min = true,
+                Source::State | Source::Friction => {}
+            },
             Quantity::Shell(i, _) => needs.shells[*i] = true,
             _ => {}
         };
