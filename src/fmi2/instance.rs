@@ -599,13 +599,13 @@ impl<M: Model> Instance<M> {
                     }
                 })
                 .collect();
-            let count = computed
+            let group_count = computed
                 .group_of
                 .iter()
                 .filter(|&&g| g != Computed::NOT_COMPUTED)
                 .max()
                 .map_or(0, |&g| g as usize + 1);
-            computed.groups = vec![Vec::new(); count];
+            computed.groups = vec![Vec::new(); group_count];
             for (vr, &g) in computed.group_of.iter().enumerate() {
                 if g != Computed::NOT_COMPUTED {
                     computed.groups[g as usize].push(vr as u32);
