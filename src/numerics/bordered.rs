@@ -375,15 +375,39 @@ impl<T: Scalar> BorderedSystem<T> {
         for (index, block) in self.blocks.iter().enumerate() {
             let n = block.matrix.order();
             let x1 = &mut c[offset..offset + n];
-            for (w, coupling) in self.solved[index].iter().zip(&block.couplings) {
-                let scale = coupling
-                    .columns
-                    .iter()
-                    .fold(T::ZERO, |sum, &col| sum + reduced[col]);
-                if scale != T::ZERO {
-                    for (xi, &wi) in x1.iter_mut().zip(w) {
-                        *xi -= wi * scale;
+            let mut terms = self.solved[index]
+                .iter()
+                .zip(&block.couplings)
+                .map(|(w, coupling)| {
+                    let scale = coupling
+                        .columns
+                        .iter()
+                        .fold(T::ZERO, |sum, &col| sum + reduced[col]);
+                    (w.as_slice(), scale)
+                })
+                .filter(|&(_, scale)| scale != T::ZERO);
+            // Three columns at a time, each entry of x₁ read and written once for them, the
+            // subtractions in the same order as one column after another.
+            loop {
+                match (terms.next(), terms.next(), terms.next()) {
+                    (Some((w0, s0)), Some((w1, s1)), Some((w2, s2))) => {
+                        for (((xi, &a), &b), &c) in x1.iter_mut().zip(w0).zip(w1).zip(w2) {
+                            *xi = *xi - a * s0 - b * s1 - c * s2;
+                        }
                     }
+                    (Some((w0, s0)), Some((w1, s1)), None) => {
+                        for ((xi, &a), &b) in x1.iter_mut().zip(w0).zip(w1) {
+                            *xi = *xi - a * s0 - b * s1;
+                        }
+                        break;
+                    }
+                    (Some((w0, s0)), None, None) => {
+                        for (xi, &a) in x1.iter_mut().zip(w0) {
+                            *xi -= a * s0;
+                        }
+                        break;
+                    }
+                    _ => break,
                 }
             }
             offset += n;
