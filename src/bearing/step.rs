@@ -199,16 +199,18 @@ enum SolveError {
 /// States kept for the predictor besides the current one.
 pub(crate) const PREDICTOR_STATES: usize = 2;
 
-/// max_i |x_i − y_i| / max(1, |x_i|): how far a step moved the state, scaled as Newton's
-/// updates are.
-fn moved_by(x: &[f64], y: &[f64]) -> f64 {
-    let (mut largest, mut nan) = (0.0f64, false);
+/// Whether some |x_i − y_i| / max(1, |x_i|) is at least `threshold` and none is NaN: whether
+/// a step moved the state by that much, scaled as Newton's updates are. Without a division
+/// and in one pass the compiler vectorises (the comparison is |x_i − y_i| ≥ threshold·max(1,
+/// |x_i|)).
+fn moved_at_least(x: &[f64], y: &[f64], threshold: f64) -> bool {
+    let (mut far, mut nan) = (false, false);
     for (xi, yi) in x.iter().zip(y) {
-        let v = (xi - yi).abs() / xi.abs().max(1.0);
-        nan |= v.is_nan();
-        largest = if v > largest { v } else { largest };
+        let d = (xi - yi).abs();
+        nan |= d.is_nan();
+        far |= d >= threshold * xi.abs().max(1.0);
     }
-    if nan { f64::NAN } else { largest }
+    far && !nan
 }
 
 /// True for v ≤ 0 and for NaN.
@@ -379,16 +381,18 @@ impl Bearing {
         // At rest the last step moved the state by no more than round-off: extrapolating
         // would only amplify the noise (by up to 7 for the quadratic).
         if let Some(last) = self.history.first() {
-            let moved = if self.disc.params.step_control == StepControl::Adaptive {
-                moved_by(&self.state, &last.state)
+            let noise = 100.0 * self.newton_tolerance();
+            let moving = if self.disc.params.step_control == StepControl::Adaptive {
+                // Moved by at least the noise, in a step of dt at the last step's pace.
+                moved_at_least(&self.state, &last.state, noise * last.dt / dt)
             } else {
                 // As it always was: this compares the last state with the size of the one
                 // before, not with their difference, so it is never below the noise (and
                 // the fixed steps of the paper stay bit for bit what they were).
-                crate::numerics::newton::scaled_norm(&self.state, &last.state)
+                let moved = crate::numerics::newton::scaled_norm(&self.state, &last.state);
+                !moved.is_nan() && moved * dt / last.dt >= noise
             };
-            let noise = 100.0 * self.newton_tolerance();
-            if moved.is_nan() || (moved * dt / last.dt) < noise {
+            if !moving {
                 return;
             }
         }
@@ -409,13 +413,19 @@ impl Bearing {
                 ]
             }
         };
-        let older = self.history.get(1).map(|h| h.state.as_slice());
-        for (k, x) in out.iter_mut().enumerate() {
-            let mut value = weights[0] * self.state[k] + weights[1] * self.history[0].state[k];
-            if let Some(older) = older {
-                value += weights[2] * older[k];
+        let [w0, w1, w2] = weights;
+        let pairs = out.iter_mut().zip(&self.state).zip(&self.history[0].state);
+        match self.history.get(1) {
+            Some(older) => {
+                for (((x, &now), &before), &last) in pairs.zip(&older.state) {
+                    *x = w0 * now + w1 * before + w2 * last;
+                }
             }
-            *x = value;
+            None => {
+                for ((x, &now), &before) in pairs {
+                    *x = w0 * now + w1 * before;
+                }
+            }
         }
         if unphysical(&self.disc, out).is_some() {
             out.copy_from_slice(&self.state);
@@ -812,5 +822,26 @@ fn describe(outcome: &NewtonOutcome<SolveError>, disc: &Discretisation) -> Strin
             ),
             SolveError::Linear(e) => format!("linear solve failed: {e}"),
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::moved_at_least;
+
+    #[test]
+    fn moved_at_least_compares_the_scaled_difference_with_the_threshold() {
+        // Scaled by max(1, |x|): a difference of 0.25 is 0.0625 of x = 4 and 0.25 of x = 0.5
+        // (values exact in binary, so that the comparisons at the threshold are exact too).
+        assert!(moved_at_least(&[4.0, 0.5], &[4.0, 0.25], 0.25));
+        assert!(!moved_at_least(&[4.0, 0.5], &[4.0, 0.25], 0.26));
+        assert!(moved_at_least(&[4.0, 0.5], &[3.75, 0.5], 0.0625));
+        assert!(!moved_at_least(&[4.0, 0.5], &[3.75, 0.5], 0.07));
+        // At rest nothing moved; a NaN anywhere is not a motion to extrapolate.
+        assert!(!moved_at_least(&[1.0; 9], &[1.0; 9], 1e-12));
+        let mut nan = [1.0; 9];
+        nan[7] = f64::NAN;
+        assert!(!moved_at_least(&nan, &[0.0; 9], 1e-3));
+        assert!(!moved_at_least(&[0.0; 9], &nan, 1e-3));
     }
 }

@@ -103,17 +103,37 @@ const FRESH_FLOOR: f64 = 1e3;
 /// ... and with one carried over.
 const CARRIED_FLOOR: f64 = 10.0;
 
-/// The scaled update norm max_i |dx_i| / max(1, |x_i|).
+/// The scaled update norm max_i |dx_i| / max(1, |x_i|) (over as many entries as the
+/// shorter slice has), NaN if any ratio is NaN.
+///
+/// Four independent maxima, one per lane of four consecutive entries, and beside them the
+/// sums of the ratios, NaN exactly when one is (the ratios are not negative: no ∞ − ∞): a
+/// single running maximum with a NaN test in it stays one comparison after another, these
+/// the compiler does two at a time. The maximum is the same whatever the order.
 pub fn scaled_norm(x: &[f64], dx: &[f64]) -> f64 {
-    // The largest ratio, and whether any is NaN, in separate passes of one loop that the
-    // compiler vectorises (a NaN test inside the maximum would keep it scalar).
-    let (mut largest, mut nan) = (0.0f64, false);
-    for (xi, di) in x.iter().zip(dx) {
-        let v = di.abs() / xi.abs().max(1.0);
-        nan |= v.is_nan();
-        largest = if v > largest { v } else { largest };
+    let n = x.len().min(dx.len());
+    let (x, dx) = (&x[..n], &dx[..n]);
+    let ratio = |xi: f64, di: f64| di.abs() / xi.abs().max(1.0);
+    let (mut lanes, mut sums) = ([0.0f64; 4], [0.0f64; 4]);
+    let (xs, ds) = (x.chunks_exact(4), dx.chunks_exact(4));
+    let (x_rest, d_rest) = (xs.remainder(), ds.remainder());
+    for (xc, dc) in xs.zip(ds) {
+        for k in 0..4 {
+            let v = ratio(xc[k], dc[k]);
+            sums[k] += v;
+            lanes[k] = if v > lanes[k] { v } else { lanes[k] };
+        }
     }
-    if nan { f64::NAN } else { largest }
+    for (k, (&xi, &di)) in x_rest.iter().zip(d_rest).enumerate() {
+        let v = ratio(xi, di);
+        sums[k] += v;
+        lanes[k] = if v > lanes[k] { v } else { lanes[k] };
+    }
+    if sums.iter().any(|s| s.is_nan()) {
+        f64::NAN
+    } else {
+        lanes.into_iter().fold(0.0, f64::max)
+    }
 }
 
 /// Forms and factors the Jacobian at `x`, counting it; on failure the outcome to return.
@@ -422,5 +442,49 @@ mod tests {
             solve(&mut Circle::default(), &mut x, &mut dx, &conv, false),
             NewtonOutcome::MaxIterations { iterations: 2, .. }
         ));
+    }
+
+    /// The definition, one entry after another.
+    fn scaled_norm_by_definition(x: &[f64], dx: &[f64]) -> f64 {
+        let ratios: Vec<f64> = x
+            .iter()
+            .zip(dx)
+            .map(|(xi, di)| di.abs() / xi.abs().max(1.0))
+            .collect();
+        if ratios.iter().any(|v| v.is_nan()) {
+            f64::NAN
+        } else {
+            ratios.into_iter().fold(0.0, f64::max)
+        }
+    }
+
+    proptest::proptest! {
+        /// The four-lane norm is the maximum of the definition to the bit, for every length
+        /// (remainders of 0 to 3 entries), slices of different lengths, and entries that are
+        /// zero, ±∞ or NaN.
+        #[test]
+        fn scaled_norm_is_its_definition_to_the_bit(
+            x in proptest::collection::vec(special(), 0..19),
+            dx in proptest::collection::vec(special(), 0..19),
+        ) {
+            let (lanes, plain) = (scaled_norm(&x, &dx), scaled_norm_by_definition(&x, &dx));
+            proptest::prop_assert!(
+                lanes.to_bits() == plain.to_bits() || (lanes.is_nan() && plain.is_nan()),
+                "{lanes} against {plain}"
+            );
+        }
+    }
+
+    /// Ordinary values mostly, and now and then a zero, an infinity or a NaN.
+    fn special() -> impl proptest::strategy::Strategy<Value = f64> {
+        use proptest::prelude::*;
+        prop_oneof![
+            8 => -1e3f64..1e3,
+            1 => Just(0.0),
+            1 => Just(-0.0),
+            1 => Just(f64::INFINITY),
+            1 => Just(f64::NEG_INFINITY),
+            1 => Just(f64::NAN),
+        ]
     }
 }
