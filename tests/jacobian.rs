@@ -1,10 +1,11 @@
 //! The analytic Jacobian of the whole step system against central finite differences of its
 //! residual, in several contact-mode combinations (docs/model.md §3-5), on the asperities,
-//! and with the second-order Couette flux.
+//! and with the second-order Couette flux; and at each, the step's solve with h eliminated
+//! (docs/model.md §5.5) against the solve of the whole system.
 
 use shell_bearing::analysis::{Equilibrium, OperatingPoint};
 use shell_bearing::model::reynolds::CouetteScheme;
-use shell_bearing::model::{ContactModes, Discretisation, OldLevel, StepInputs};
+use shell_bearing::model::{ContactModes, Discretisation, OldLevel, ShaftMode, StepInputs};
 use shell_bearing::{Bearing, Parameters};
 
 fn next(seed: &mut u64) -> f64 {
@@ -148,5 +149,48 @@ fn compare(
             }
         }
         eprintln!("modes {modes:?}: worst relative difference {worst:e}");
+    }
+    for shaft in [ShaftMode::Free, ShaftMode::held_at([0.1, -0.2])] {
+        same_solution_without_h(disc, x, inputs, modes, &shaft);
+    }
+}
+
+/// The step's Newton update solved with h eliminated equals the whole system's to 1e-10
+/// (relative to the largest component), and satisfies the whole system's equations to 1e-9.
+fn same_solution_without_h(
+    disc: &Discretisation,
+    x: &[f64],
+    inputs: &StepInputs,
+    modes: &ContactModes,
+    shaft: &ShaftMode,
+) {
+    let n = x.len();
+    let mut seed = 0x51_7cc1_b727_220a;
+    let rhs: Vec<f64> = (0..n).map(|_| next(&mut seed)).collect();
+    let mut whole = disc.new_system();
+    disc.step_jacobian(x, inputs, modes, shaft, &mut whole);
+    let mut condensed = disc.new_condensed_system();
+    disc.step_jacobian_condensed(x, inputs, modes, shaft, &mut condensed);
+    let mut by_whole = rhs.clone();
+    whole.factor().unwrap();
+    whole.solve(&mut by_whole).unwrap();
+    let mut without_h = rhs.clone();
+    condensed.factor().unwrap();
+    condensed.solve(&mut without_h).unwrap();
+    let largest = by_whole.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for (k, (a, b)) in by_whole.iter().zip(&without_h).enumerate() {
+        assert!(
+            (a - b).abs() <= 1e-10 * largest,
+            "modes {modes:?}, {shaft:?}: unknown {k}: whole {a}, without h {b}"
+        );
+    }
+    let mut product = vec![0.0; n];
+    whole.mul_vec(&without_h, &mut product);
+    let scale = rhs.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+    for (k, (p, r)) in product.iter().zip(&rhs).enumerate() {
+        assert!(
+            (p - r).abs() <= 1e-9 * scale * largest.max(1.0),
+            "modes {modes:?}, {shaft:?}: row {k}: J d = {p} against {r}"
+        );
     }
 }

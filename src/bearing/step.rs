@@ -1,6 +1,7 @@
 //! One time step: Newton on the whole system inside the active-set loop, inside step cutting.
 
 use super::{Bearing, StepError, StepReport};
+use crate::model::condensed::CondensedSystem;
 use crate::model::{
     ContactModes, Discretisation, LinearSolver, NodeVar, OldLevel, ShaftMode, ShellVar, StepInputs,
     system::StepControl,
@@ -53,7 +54,11 @@ impl Linearisation {
 /// except through [`Bearing::linearisation`], which says what its factors are.
 #[derive(Debug, Clone)]
 pub(super) struct Workspace {
-    system: BorderedSystem,
+    /// The step's system with h eliminated (docs/model.md §5.2): what the banded solver
+    /// factors and solves.
+    system: CondensedSystem,
+    /// The whole system, for the dense baseline (`linear_solver` = dense) only.
+    whole: Option<BorderedSystem>,
     dense: Option<LU<f64, Dyn, Dyn>>,
     update: Vec<f64>,
     pub(super) trial: Vec<f64>,
@@ -75,7 +80,8 @@ impl Workspace {
     pub(super) fn new(disc: &Discretisation) -> Self {
         let n = disc.layout.len();
         Workspace {
-            system: disc.new_system(),
+            system: disc.new_condensed_system(),
+            whole: None,
             dense: None,
             update: vec![0.0; n],
             trial: vec![0.0; n],
@@ -104,14 +110,14 @@ impl Workspace {
 
     pub(super) fn profile(&self) -> Option<SolverProfile> {
         self.profile.map(|mut p| {
-            p.bordered = self.system.profile.unwrap_or_default();
+            p.bordered = self.system.kept.profile.unwrap_or_default();
             p
         })
     }
 
     pub(super) fn set_profiling(&mut self, on: bool) {
         self.profile = on.then(SolverProfile::default);
-        self.system.profile = on.then(BorderedProfile::default);
+        self.system.kept.profile = on.then(BorderedProfile::default);
     }
 }
 
@@ -242,7 +248,8 @@ struct StepProblem<'a> {
     modes: &'a ContactModes,
     /// The shaft's rows: free, or the journal's motion at the end of the step.
     shaft: ShaftMode,
-    system: &'a mut BorderedSystem,
+    system: &'a mut CondensedSystem,
+    whole: &'a mut Option<BorderedSystem>,
     dense: &'a mut Option<LU<f64, Dyn, Dyn>>,
     profile: &'a mut Option<SolverProfile>,
     /// Set by `linearise`: what the factors now in the workspace were formed from.
@@ -294,18 +301,24 @@ impl NewtonSystem for StepProblem<'_> {
             *self.spare = Some(stale);
         }
         let (disc, inputs, modes, shaft) = (self.disc, &self.inputs, self.modes, &self.shaft);
-        let system = &mut *self.system;
-        Self::time(
-            self.profile,
-            |p| &mut p.jacobian,
-            || disc.step_jacobian(x, inputs, modes, shaft, system),
-        );
         match disc.params.linear_solver {
             LinearSolver::BandedSchur => {
+                let system = &mut *self.system;
+                Self::time(
+                    self.profile,
+                    |p| &mut p.jacobian,
+                    || disc.step_jacobian_condensed(x, inputs, modes, shaft, system),
+                );
                 self.system.factor().map_err(SolveError::Linear)?;
             }
             LinearSolver::Dense => {
-                let system = &*self.system;
+                let system = self.whole.get_or_insert_with(|| disc.new_system());
+                Self::time(
+                    self.profile,
+                    |p| &mut p.jacobian,
+                    || disc.step_jacobian(x, inputs, modes, shaft, system),
+                );
+                let system = &*system;
                 let lu = Self::time(self.profile, |p| &mut p.dense, || system.to_dense().lu());
                 if !lu.is_invertible() {
                     return Err(SolveError::Linear(BorderedError::SingularSchur));
@@ -652,6 +665,7 @@ impl Workspace {
     ) -> (StepProblem<'a>, &'a mut [f64]) {
         let Workspace {
             system,
+            whole,
             dense,
             update,
             old,
@@ -666,6 +680,7 @@ impl Workspace {
             modes,
             shaft,
             system,
+            whole,
             dense,
             profile,
             linearisation,
@@ -691,7 +706,8 @@ impl Workspace {
     /// A placeholder holding no storage, while the real one is lent out.
     pub(super) fn new_empty() -> Self {
         Workspace {
-            system: BorderedSystem::new(&[], 0, 0, 0),
+            system: CondensedSystem::empty(),
+            whole: None,
             dense: None,
             update: Vec::new(),
             trial: Vec::new(),

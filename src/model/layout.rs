@@ -23,6 +23,9 @@ pub enum NodeVar {
 /// Unknowns per mesh node.
 pub const NODE_VARS: usize = 4;
 
+/// Unknowns per mesh node kept when h is eliminated (w', w, p: h is last in [`position`]).
+pub const KEPT_VARS: usize = 3;
+
 /// Where `var` sits among a node's unknowns (and its equation among the node's rows): w', w,
 /// p, h. Of the 24 orders of a node's unknowns that keep each equation on the diagonal of
 /// its unknown, this one gives the shell blocks the fewest operations of banded LU: 5
@@ -128,6 +131,18 @@ impl Layout {
     /// Index within a shell's block of `var` at `node`.
     pub fn local(&self, node: usize, var: NodeVar) -> usize {
         NODE_VARS * node + position(var)
+    }
+
+    /// Size of one shell's block without h (w', w, p at each node), 3(J+1).
+    pub fn kept_block(&self) -> usize {
+        KEPT_VARS * self.nodes
+    }
+
+    /// Index within a shell's block without h of `var` (not h) at `node`: the order of
+    /// [`position`] with h left out.
+    pub fn kept_local(&self, node: usize, var: NodeVar) -> usize {
+        debug_assert!(var != NodeVar::Film, "h is not among the kept unknowns");
+        KEPT_VARS * node + position(var)
     }
 
     /// Global index of mesh unknown `var` at `node` of `shell`.

@@ -3,6 +3,7 @@
 
 pub mod asperity;
 pub mod beam;
+pub mod condensed;
 pub mod design;
 pub mod geometry;
 pub mod layout;

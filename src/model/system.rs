@@ -252,6 +252,108 @@ pub const BLOCK_LOWER: usize = 5;
 /// See [`BLOCK_LOWER`].
 pub const BLOCK_UPPER: usize = 7;
 
+/// Sub- and super-diagonals of a shell block without h (w', w, p at each node,
+/// [`Layout::kept_local`]): eliminating h_j through eq. (8) moves each entry on h_k to w_k,
+/// whose reach is shorter; the widest are then row p_j to w_{j−1} (4 below) and rows w'_j and
+/// w_j to p_{j+1} (5 and 4 above).
+pub const KEPT_LOWER: usize = 4;
+/// See [`KEPT_LOWER`].
+pub const KEPT_UPPER: usize = 5;
+
+/// Which unknowns a shell block holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum BlockShape {
+    /// Every mesh unknown (w', w, p, h at each node).
+    Whole,
+    /// All but h (w', w, p), which eq. (8) gives from w and the border.
+    WithoutFilm,
+}
+
+impl BlockShape {
+    /// The index within the block of mesh unknown (j, var) (not h, without it).
+    pub(super) fn index(self, l: &Layout, j: usize, var: NodeVar) -> usize {
+        match self {
+            BlockShape::Whole => l.local(j, var),
+            BlockShape::WithoutFilm => l.kept_local(j, var),
+        }
+    }
+}
+
+/// Where [`Discretisation::assemble_into`] puts the Jacobian's entries, shell block by shell
+/// block: a [`BorderedSystem`] of the whole blocks, or the blocks without h
+/// ([`super::condensed::CondensedSystem`]).
+pub(super) trait JacobianTarget<T: Scalar> {
+    /// Empties the values of `shell`'s block, before its entries are added.
+    fn start_block(&mut self, l: &Layout, shell: usize);
+    /// Adds `value` to the entry of mesh row `row` (never an h row) on mesh unknown `col`.
+    fn add(
+        &mut self,
+        l: &Layout,
+        shell: usize,
+        row: (usize, NodeVar),
+        col: (usize, NodeVar),
+        value: T,
+    );
+    /// The rows of eq. (8), h_j + w_j − (the rigid film) = 0: 1 on h_j and on w_j.
+    fn film_rows(&mut self, l: &Layout, shell: usize);
+    /// Border row `r` of `shell`'s block (its entries on p first, one per node).
+    fn border_row(&mut self, shell: usize, r: usize) -> &mut BorderRow<T>;
+    /// Adds an entry `value` on h_k to border row `r` of `shell`'s block.
+    fn border_film(&mut self, l: &Layout, shell: usize, r: usize, k: usize, value: T);
+    /// Q.
+    fn corner(&mut self) -> &mut nalgebra::DMatrix<T>;
+    /// Completes the system once every block and Q are in.
+    fn finish(&mut self, disc: &Discretisation);
+}
+
+impl<T: Scalar> JacobianTarget<T> for BorderedSystem<T> {
+    fn start_block(&mut self, _: &Layout, shell: usize) {
+        self.blocks[shell].matrix.clear();
+    }
+
+    #[inline]
+    fn add(
+        &mut self,
+        l: &Layout,
+        shell: usize,
+        row: (usize, NodeVar),
+        col: (usize, NodeVar),
+        value: T,
+    ) {
+        self.blocks[shell]
+            .matrix
+            .add(l.local(row.0, row.1), l.local(col.0, col.1), value);
+    }
+
+    fn film_rows(&mut self, l: &Layout, shell: usize) {
+        let a = &mut self.blocks[shell].matrix;
+        for j in 0..l.nodes {
+            a.set(l.local(j, NodeVar::Film), l.local(j, NodeVar::Film), T::ONE);
+            a.set(
+                l.local(j, NodeVar::Film),
+                l.local(j, NodeVar::Deflection),
+                T::ONE,
+            );
+        }
+    }
+
+    fn border_row(&mut self, shell: usize, r: usize) -> &mut BorderRow<T> {
+        &mut self.blocks[shell].border_rows[r]
+    }
+
+    fn border_film(&mut self, l: &Layout, shell: usize, r: usize, k: usize, value: T) {
+        self.blocks[shell].border_rows[r]
+            .entries
+            .push((l.local(k, NodeVar::Film), value));
+    }
+
+    fn corner(&mut self) -> &mut nalgebra::DMatrix<T> {
+        &mut self.corner
+    }
+
+    fn finish(&mut self, _: &Discretisation) {}
+}
+
 impl Discretisation {
     /// The discretisation of validated `params`.
     pub fn new(params: &Parameters) -> Self {
@@ -747,20 +849,30 @@ impl Discretisation {
     /// [`Discretisation::new_system`] over the field `T` (`Complex<f64>` for frequency
     /// responses); [`Discretisation::assemble`] fills in the values.
     pub fn system_of<T: Scalar>(&self) -> BorderedSystem<T> {
+        self.structure(BlockShape::Whole)
+    }
+
+    /// The block structure of the Jacobian: the coupling patterns, the border rows' entries
+    /// on p and, with every unknown, the film rows' couplings and the rotation rows'
+    /// entries on h. Without h ([`BlockShape::WithoutFilm`]) the film's couplings start at
+    /// zero and the rotation rows empty: the elimination fills them at each assembly.
+    pub(super) fn structure<T: Scalar>(&self, shape: BlockShape) -> BorderedSystem<T> {
         let l = &self.layout;
-        let mut system = BorderedSystem::<T>::new(
-            &vec![l.block(); l.shells],
-            BLOCK_LOWER,
-            BLOCK_UPPER,
-            l.border_len(),
-        );
-        let last = l.nodes - 1;
+        let (order, lower, upper) = match shape {
+            BlockShape::Whole => (l.block(), BLOCK_LOWER, BLOCK_UPPER),
+            BlockShape::WithoutFilm => (l.kept_block(), KEPT_LOWER, KEPT_UPPER),
+        };
+        let index = |j, var| shape.index(l, j, var);
+        let mut system =
+            BorderedSystem::<T>::new(&vec![order; l.shells], lower, upper, l.border_len());
         for (shell, block) in system.blocks.iter_mut().enumerate() {
             let nodes = 0..l.nodes;
             let film_rows = |weights: &dyn Fn(usize) -> f64| {
-                let mut values = vec![T::ZERO; l.block()];
-                for j in nodes.clone() {
-                    values[l.local(j, NodeVar::Film)] = T::of_real(weights(j));
+                let mut values = vec![T::ZERO; order];
+                if shape == BlockShape::Whole {
+                    for j in nodes.clone() {
+                        values[l.local(j, NodeVar::Film)] = T::of_real(weights(j));
+                    }
                 }
                 values
             };
@@ -779,8 +891,8 @@ impl Discretisation {
                 ],
                 values: film_rows(&|j| -self.direction(shell, j)[1]),
             });
-            let mut end_force = vec![T::ZERO; l.block()];
-            end_force[l.local(0, NodeVar::Deflection)] = -T::ONE;
+            let mut end_force = vec![T::ZERO; order];
+            end_force[index(0, NodeVar::Deflection)] = -T::ONE;
             block.couplings.push(Coupling {
                 columns: vec![l.border_shell(shell, ShellVar::F0)],
                 values: end_force,
@@ -791,7 +903,7 @@ impl Discretisation {
             let pressure_row = |row, weight: &dyn Fn(usize) -> f64| {
                 let mut entries = Vec::with_capacity(2 * l.nodes);
                 entries.extend(
-                    (0..l.nodes).map(|j| (l.local(j, NodeVar::Pressure), T::of_real(weight(j)))),
+                    (0..l.nodes).map(|j| (index(j, NodeVar::Pressure), T::of_real(weight(j)))),
                 );
                 BorderRow { row, entries }
             };
@@ -805,14 +917,13 @@ impl Discretisation {
                 .push(pressure_row(l.border_shell(shell, ShellVar::F2), &|j| {
                     -self.radial_weight[shell * l.nodes + j]
                 }));
-            block.border_rows.push(BorderRow {
-                row: l.border_shell(shell, ShellVar::Rotation),
-                entries: vec![(l.local(last, NodeVar::Film), -T::ONE)],
-            });
-            block.border_rows.push(BorderRow {
-                row: l.border_shell(l.next(shell), ShellVar::Rotation),
-                entries: vec![(l.local(0, NodeVar::Film), T::ONE)],
-            });
+            for (row, node, value) in self.rotation_film_entries(shell) {
+                let entries = match shape {
+                    BlockShape::Whole => vec![(l.local(node, NodeVar::Film), T::of_real(value))],
+                    BlockShape::WithoutFilm => Vec::with_capacity(1),
+                };
+                block.border_rows.push(BorderRow { row, entries });
+            }
             // The shaft rows; their values depend on the weights and are set by `assemble`.
             block
                 .border_rows
@@ -822,6 +933,18 @@ impl Discretisation {
                 .push(pressure_row(l.border_shaft(ShaftVar::V), &|_| 0.0));
         }
         system
+    }
+
+    /// The border rows of the springs' rotation (6) on the film at the shells' ends, the
+    /// third and fourth border rows of `shell`'s block: (row, node of `shell`, ∂/∂h) for the
+    /// rotation of this shell's spring (−h at the trailing edge) and of the next one's (+h
+    /// at the leading edge).
+    pub(super) fn rotation_film_entries(&self, shell: usize) -> [(usize, usize, f64); 2] {
+        let l = &self.layout;
+        [
+            (l.border_shell(shell, ShellVar::Rotation), l.nodes - 1, -1.0),
+            (l.border_shell(l.next(shell), ShellVar::Rotation), 0, 1.0),
+        ]
     }
 
     /// Fills `system` (made by [`Discretisation::new_system`]) with the Jacobian ∂F/∂x at `x`
@@ -865,6 +988,20 @@ impl Discretisation {
         shaft: &ShaftMode,
         system: &mut BorderedSystem<T>,
     ) {
+        self.assemble_into(x, bearing_number, weights, modes, shaft, system);
+    }
+
+    /// [`Discretisation::assemble`] into `target`: the whole blocks, or the blocks without h
+    /// (`model::condensed`), which take the entries on h apart.
+    pub(super) fn assemble_into<T: Scalar, S: JacobianTarget<T>>(
+        &self,
+        x: &[f64],
+        bearing_number: f64,
+        weights: Weights<T>,
+        modes: &ContactModes,
+        shaft: &ShaftMode,
+        target: &mut S,
+    ) {
         let l = &self.layout;
         let p = &self.params;
         let film = self.film_system(bearing_number);
@@ -874,11 +1011,9 @@ impl Discretisation {
             Part::Rate => weights.rate,
             Part::Algebraic => T::ONE,
         };
-        for (shell, block) in system.blocks.iter_mut().enumerate() {
-            let a = &mut block.matrix;
-            a.clear();
+        for shell in 0..l.shells {
+            target.start_block(l, shell);
             let at = |j, var| x[l.mesh(shell, j, var)];
-            let idx = |j, var| l.local(j, var);
             // Reynolds (15).
             film.derivatives(
                 |j| at(j, NodeVar::Pressure),
@@ -888,25 +1023,30 @@ impl Discretisation {
                         FilmVar::Pressure => NodeVar::Pressure,
                         FilmVar::Film => NodeVar::Film,
                     };
-                    a.add(
-                        idx(j, NodeVar::Pressure),
-                        idx(k, column),
+                    target.add(
+                        l,
+                        shell,
+                        (j, NodeVar::Pressure),
+                        (k, column),
                         weight(part) * T::of_real(value),
                     );
                 },
             );
             // Film thickness (8).
-            for j in 0..l.nodes {
-                a.set(idx(j, NodeVar::Film), idx(j, NodeVar::Film), T::ONE);
-                a.set(idx(j, NodeVar::Film), idx(j, NodeVar::Deflection), T::ONE);
-            }
+            target.film_rows(l, shell);
             // Beam, its load p − 1 + p_c(h) at the nodes.
             self.beam.jacobian(|(j, rv), (k, cv), value| {
-                a.add(idx(j, rv), idx(k, cv), T::of_real(value));
+                target.add(l, shell, (j, rv), (k, cv), T::of_real(value));
                 if cv == NodeVar::Pressure {
                     let slope = self.asperity_pressure(x, shell, k).1;
                     if slope != 0.0 {
-                        a.add(idx(j, rv), idx(k, NodeVar::Film), T::of_real(value * slope));
+                        target.add(
+                            l,
+                            shell,
+                            (j, rv),
+                            (k, NodeVar::Film),
+                            T::of_real(value * slope),
+                        );
                     }
                 }
             });
@@ -914,15 +1054,17 @@ impl Discretisation {
             // the nodes where the asperities touch.
             let nodes = l.nodes;
             for (r, weight) in [(0, &self.moment_weight), (1, &self.radial_weight)] {
-                let row = &mut block.border_rows[r];
-                row.entries.truncate(nodes);
+                target.border_row(shell, r).entries.truncate(nodes);
                 for j in 0..nodes {
                     let slope = self.asperity_pressure(x, shell, j).1;
                     if slope != 0.0 {
-                        row.entries.push((
-                            l.local(j, NodeVar::Film),
+                        target.border_film(
+                            l,
+                            shell,
+                            r,
+                            j,
                             T::of_real(-weight[shell * nodes + j] * slope),
-                        ));
+                        );
                     }
                 }
             }
@@ -930,8 +1072,7 @@ impl Discretisation {
             // dp_c/dh at h_j where the asperities touch, or nothing when the journal's motion
             // is prescribed.
             for (r, component) in [(4, 0), (5, 1)] {
-                let row = &mut block.border_rows[r];
-                row.entries.truncate(nodes);
+                target.border_row(shell, r).entries.truncate(nodes);
                 for j in 0..nodes {
                     let value = if free {
                         weights.rate
@@ -943,16 +1084,16 @@ impl Discretisation {
                     } else {
                         T::ZERO
                     };
-                    row.entries[j].1 = value;
+                    target.border_row(shell, r).entries[j].1 = value;
                     let slope = self.asperity_pressure(x, shell, j).1;
                     if free && slope != 0.0 {
-                        row.entries
-                            .push((l.local(j, NodeVar::Film), value * T::of_real(slope)));
+                        target.border_film(l, shell, r, j, value * T::of_real(slope));
                     }
                 }
             }
         }
-        self.border_jacobian(weights, modes, shaft, &mut system.corner);
+        self.border_jacobian(weights, modes, shaft, target.corner());
+        target.finish(self);
     }
 
     /// Q, the border's own block: constant but for the weights (shaft rows) and the contact

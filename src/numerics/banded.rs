@@ -341,11 +341,16 @@ impl<T: Scalar> BandLu<T> {
 pub const LANES: usize = 4;
 
 /// The lower bandwidth and the reach of U (kl + ku) that [`Interleaved`] runs by
-/// fixed-length kernels: the bearing's blocks, (5, 7) (docs/model.md §5.5). Other shapes take
-/// the general loops, with the same arithmetic.
+/// fixed-length kernels: the bearing's blocks, (5, 7) with every unknown and (4, 5) with the
+/// film thickness eliminated (docs/model.md §5.2). Other shapes take the general loops, with
+/// the same arithmetic.
 const FIXED_LOWER: usize = 5;
 /// See [`FIXED_LOWER`].
 const FIXED_REACH: usize = 12;
+/// See [`FIXED_LOWER`]: the blocks without h.
+const CONDENSED_LOWER: usize = 4;
+/// See [`FIXED_LOWER`].
+const CONDENSED_REACH: usize = 9;
 
 /// The LU factorisations of [`LANES`] band matrices of one shape, stored entry by entry side
 /// by side, so that their eliminations and substitutions run in step, one operation for all
@@ -422,9 +427,13 @@ impl<T: Scalar> Interleaved<T> {
             // The update runs up to the last column any lane's interchanges reached (beyond
             // a lane's own, its row k holds zeros).
             let last = ju.iter().copied().max().unwrap_or(k);
+            // The bearing's blocks: interchange and update fused, in fixed lengths.
             if kl == FIXED_LOWER && km == FIXED_LOWER {
-                // The bearing's blocks: interchange and update fused, in fixed lengths.
                 eliminate_fixed::<T, FIXED_LOWER>(data, offsets, k, last, ld, kv);
+                continue;
+            }
+            if kl == CONDENSED_LOWER && km == CONDENSED_LOWER {
+                eliminate_fixed::<T, CONDENSED_LOWER>(data, offsets, k, last, ld, kv);
                 continue;
             }
             for (lane, &p) in offsets.iter().enumerate() {
@@ -479,6 +488,9 @@ impl<T: Scalar> Interleaved<T> {
         // The bearing's blocks by fixed-length kernels.
         match (self.kl, self.kl + self.ku) {
             (FIXED_LOWER, FIXED_REACH) => self.substitute::<FIXED_LOWER, FIXED_REACH>(),
+            (CONDENSED_LOWER, CONDENSED_REACH) => {
+                self.substitute::<CONDENSED_LOWER, CONDENSED_REACH>()
+            }
             _ => self.substitute::<0, 0>(),
         }
         for (k, row) in self.work.iter().enumerate() {
@@ -847,6 +859,9 @@ mod tests {
             (164, 5, 7),
             (41, 5, 7),
             (14, 5, 7),
+            (123, 4, 5),
+            (31, 4, 5),
+            (11, 4, 5),
             (164, 7, 5),
             (9, 2, 2),
             (30, 1, 0),
