@@ -20,7 +20,7 @@ use nalgebra::DMatrix;
 
 use super::layout::{KEPT_VARS, Layout, NODE_VARS, NodeVar, ShaftVar, ShellVar, position};
 use super::system::{BlockShape, Discretisation, JacobianTarget};
-use crate::numerics::{BorderRow, BorderedError, BorderedSystem, Scalar};
+use crate::numerics::{BandMatrix, BorderRow, BorderedError, BorderedSystem, Scalar};
 
 /// The bordered system of the unknowns other than h, with what the elimination of h needs
 /// to form the right-hand side and recover dh.
@@ -45,6 +45,8 @@ pub struct CondensedSystem<T = f64> {
     border_terms: Vec<Vec<(usize, usize, T)>>,
     /// The right-hand side without h.
     rhs: Vec<T>,
+    /// The beam rows' constant entries, with which each block starts.
+    beam: BandMatrix<T>,
 }
 
 impl Discretisation {
@@ -59,6 +61,7 @@ impl Discretisation {
             .collect();
         CondensedSystem {
             rhs: vec![0.0; kept.order()],
+            beam: self.beam_band(BlockShape::WithoutFilm),
             kept,
             layout: l,
             directions,
@@ -96,6 +99,7 @@ impl<T: Scalar> CondensedSystem<T> {
             film_rhs: Vec::new(),
             border_terms: Vec::new(),
             rhs: Vec::new(),
+            beam: BandMatrix::zeros(0, 0, 0),
         }
     }
 
@@ -200,7 +204,7 @@ impl<T: Scalar> CondensedSystem<T> {
 impl<T: Scalar> JacobianTarget<T> for CondensedSystem<T> {
     fn start_block(&mut self, _: &Layout, shell: usize) {
         let block = &mut self.kept.blocks[shell];
-        block.matrix.clear();
+        block.matrix.copy_from(&self.beam);
         // The film's couplings and the rotation rows hold only what the elimination adds.
         for coupling in &mut block.couplings[..2] {
             coupling.values.fill(T::ZERO);
@@ -236,6 +240,10 @@ impl<T: Scalar> JacobianTarget<T> for CondensedSystem<T> {
                 .matrix
                 .add(r, l.kept_local(col.0, col.1), value);
         }
+    }
+
+    fn beam_preloaded(&self) -> bool {
+        true
     }
 
     fn film_rows(&mut self, _: &Layout, _: usize) {}

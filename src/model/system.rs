@@ -29,7 +29,7 @@ use super::mesh::Mesh;
 use super::parameters::{Kind, ParameterValue, Parameters};
 use super::reynolds::FilmVar;
 use super::reynolds::{Part, Reynolds};
-use crate::numerics::{BorderRow, BorderedSystem, Coupling, Scalar};
+use crate::numerics::{BandMatrix, BorderRow, BorderedSystem, Coupling, Scalar};
 
 /// How a bearing chooses its internal steps (the parameter `step_control`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -270,6 +270,14 @@ pub(super) enum BlockShape {
 }
 
 impl BlockShape {
+    /// A block's order and its sub- and super-diagonals.
+    pub(super) fn dimensions(self, l: &Layout) -> (usize, usize, usize) {
+        match self {
+            BlockShape::Whole => (l.block(), BLOCK_LOWER, BLOCK_UPPER),
+            BlockShape::WithoutFilm => (l.kept_block(), KEPT_LOWER, KEPT_UPPER),
+        }
+    }
+
     /// The index within the block of mesh unknown (j, var) (not h, without it).
     pub(super) fn index(self, l: &Layout, j: usize, var: NodeVar) -> usize {
         match self {
@@ -283,8 +291,14 @@ impl BlockShape {
 /// block: a [`BorderedSystem`] of the whole blocks, or the blocks without h
 /// ([`super::condensed::CondensedSystem`]).
 pub(super) trait JacobianTarget<T: Scalar> {
-    /// Empties the values of `shell`'s block, before its entries are added.
+    /// Empties the values of `shell`'s block, before its entries are added, or sets them to
+    /// the beam's constant part if [`JacobianTarget::beam_preloaded`].
     fn start_block(&mut self, l: &Layout, shell: usize);
+    /// Whether [`JacobianTarget::start_block`] puts the beam's constant entries in, so that
+    /// the assembly adds only its asperity terms.
+    fn beam_preloaded(&self) -> bool {
+        false
+    }
     /// Adds `value` to the entry of mesh row `row` (never an h row) on mesh unknown `col`.
     fn add(
         &mut self,
@@ -858,10 +872,7 @@ impl Discretisation {
     /// zero and the rotation rows empty: the elimination fills them at each assembly.
     pub(super) fn structure<T: Scalar>(&self, shape: BlockShape) -> BorderedSystem<T> {
         let l = &self.layout;
-        let (order, lower, upper) = match shape {
-            BlockShape::Whole => (l.block(), BLOCK_LOWER, BLOCK_UPPER),
-            BlockShape::WithoutFilm => (l.kept_block(), KEPT_LOWER, KEPT_UPPER),
-        };
+        let (order, lower, upper) = shape.dimensions(l);
         let index = |j, var| shape.index(l, j, var);
         let mut system =
             BorderedSystem::<T>::new(&vec![order; l.shells], lower, upper, l.border_len());
@@ -933,6 +944,22 @@ impl Discretisation {
                 .push(pressure_row(l.border_shaft(ShaftVar::V), &|_| 0.0));
         }
         system
+    }
+
+    /// The beam rows' constant entries (on w', w and p, eq. (11)'s stiffness and load) of a
+    /// shell block of `shape`, alone in a band matrix of that block's shape.
+    pub(super) fn beam_band<T: Scalar>(&self, shape: BlockShape) -> BandMatrix<T> {
+        let l = &self.layout;
+        let (order, lower, upper) = shape.dimensions(l);
+        let mut band = BandMatrix::zeros(order, lower, upper);
+        self.beam.jacobian(|(j, rv), (k, cv), value| {
+            band.add(
+                shape.index(l, j, rv),
+                shape.index(l, k, cv),
+                T::of_real(value),
+            );
+        });
+        band
     }
 
     /// The border rows of the springs' rotation (6) on the film at the shells' ends, the
@@ -1034,22 +1061,28 @@ impl Discretisation {
             );
             // Film thickness (8).
             target.film_rows(l, shell);
-            // Beam, its load p − 1 + p_c(h) at the nodes.
-            self.beam.jacobian(|(j, rv), (k, cv), value| {
-                target.add(l, shell, (j, rv), (k, cv), T::of_real(value));
-                if cv == NodeVar::Pressure {
-                    let slope = self.asperity_pressure(x, shell, k).1;
-                    if slope != 0.0 {
-                        target.add(
-                            l,
-                            shell,
-                            (j, rv),
-                            (k, NodeVar::Film),
-                            T::of_real(value * slope),
-                        );
+            // Beam, its load p − 1 + p_c(h) at the nodes (the constant part perhaps preloaded,
+            // and then nothing to add where the asperities do not touch).
+            let preloaded = target.beam_preloaded();
+            if !preloaded || self.touching(x, shell) {
+                self.beam.jacobian(|(j, rv), (k, cv), value| {
+                    if !preloaded {
+                        target.add(l, shell, (j, rv), (k, cv), T::of_real(value));
                     }
-                }
-            });
+                    if cv == NodeVar::Pressure {
+                        let slope = self.asperity_pressure(x, shell, k).1;
+                        if slope != 0.0 {
+                            target.add(
+                                l,
+                                shell,
+                                (j, rv),
+                                (k, NodeVar::Film),
+                                T::of_real(value * slope),
+                            );
+                        }
+                    }
+                });
+            }
             // The shell's moment (9) and radial resolution (10): −ω_j(…)·dp_c/dh at h_j, at
             // the nodes where the asperities touch.
             let nodes = l.nodes;
