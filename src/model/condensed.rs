@@ -170,31 +170,28 @@ impl<T: Scalar> CondensedSystem<T> {
             }
         }
         self.kept.solve(&mut self.rhs)?;
-        for shell in 0..l.shells {
-            let from = &self.rhs[shell * kept..(shell + 1) * kept];
-            let to = &mut rhs[shell * whole..(shell + 1) * whole];
-            for (to, from) in to
-                .chunks_exact_mut(NODE_VARS)
-                .zip(from.chunks_exact(KEPT_VARS))
-            {
-                to[..KEPT_VARS].copy_from_slice(&from[..KEPT_VARS]);
-            }
-        }
         rhs[mesh..].copy_from_slice(&self.rhs[kept_mesh..]);
+        // The kept unknowns back in place, and
         // dh_j = b_j − dw_j + sin θ_j (dξ_t + dx_S) + cos θ_j (dη_t + dy_S).
         let border = &self.rhs[kept_mesh..];
         let (x, y) = (
             border[l.border_shaft(ShaftVar::X)],
             border[l.border_shaft(ShaftVar::Y)],
         );
+        let (w, h) = (position(NodeVar::Deflection), position(NodeVar::Film));
         for shell in 0..l.shells {
             let xi = border[l.border_shell(shell, ShellVar::Xi)] + x;
             let eta = border[l.border_shell(shell, ShellVar::Eta)] + y;
-            let block = &mut rhs[shell * whole..(shell + 1) * whole];
+            let from = &self.rhs[shell * kept..(shell + 1) * kept];
+            let to = &mut rhs[shell * whole..(shell + 1) * whole];
             let directions = &self.directions[shell * l.nodes..(shell + 1) * l.nodes];
-            let (w, h) = (position(NodeVar::Deflection), position(NodeVar::Film));
-            for (node, [sin, cos]) in block.chunks_exact_mut(NODE_VARS).zip(directions) {
-                node[h] = node[h] - node[w] + T::of_real(*sin) * xi + T::of_real(*cos) * eta;
+            for ((to, from), [sin, cos]) in to
+                .chunks_exact_mut(NODE_VARS)
+                .zip(from.chunks_exact(KEPT_VARS))
+                .zip(directions)
+            {
+                to[..KEPT_VARS].copy_from_slice(&from[..KEPT_VARS]);
+                to[h] = to[h] - from[w] + T::of_real(*sin) * xi + T::of_real(*cos) * eta;
             }
         }
         Ok(())
