@@ -1146,29 +1146,31 @@ impl Discretisation {
             let b = |var| l.border_shell(shell, var);
             let bn = |var| l.border_shell(l.next(shell), var);
             let mut set = |row, col, value: f64| q[(row, col)] = T::of_real(value);
-            set(b(ShellVar::F0), b(ShellVar::F1), g.alpha.sin());
-            set(b(ShellVar::F0), b(ShellVar::F2), -g.beta.sin());
-            set(b(ShellVar::F1), b(ShellVar::F1), g.delta.sin());
-            set(b(ShellVar::F1), b(ShellVar::F0), (g.gamma + g.delta).sin());
+            // The sines and cosines computed once (the same numbers).
+            let t = &self.trig;
+            set(b(ShellVar::F0), b(ShellVar::F1), t.sin_alpha);
+            set(b(ShellVar::F0), b(ShellVar::F2), -t.sin_beta);
+            set(b(ShellVar::F1), b(ShellVar::F1), t.sin_delta);
+            set(b(ShellVar::F1), b(ShellVar::F0), t.sin_arc);
             set(b(ShellVar::F2), b(ShellVar::F1), 1.0);
-            set(b(ShellVar::F2), b(ShellVar::F0), g.gamma.cos());
-            set(b(ShellVar::F2), b(ShellVar::F3), g.delta.cos());
+            set(b(ShellVar::F2), b(ShellVar::F0), t.cos_gamma);
+            set(b(ShellVar::F2), b(ShellVar::F3), t.cos_delta);
             set(b(ShellVar::F3), bn(ShellVar::F2), 1.0);
             set(b(ShellVar::F3), bn(ShellVar::F3), -1.0);
             set(b(ShellVar::F3), b(ShellVar::F0), -1.0);
             set(b(ShellVar::Rotation), b(ShellVar::ShellGap), -1.0);
-            let arm = g.spring_arm_angle(shell);
-            let trailing = g.trailing_edge_angle(shell);
+            let ([arm_sin, arm_cos], [trailing_sin, trailing_cos]) =
+                (t.arm[shell], t.trailing[shell]);
             set(b(ShellVar::Xi), b(ShellVar::F1), 1.0 / p.spring_stiffness);
             set(b(ShellVar::Xi), b(ShellVar::Rotation), -g.lever);
             set(b(ShellVar::Xi), b(ShellVar::SpringGap), -1.0);
-            set(b(ShellVar::Xi), b(ShellVar::Xi), -arm.sin());
-            set(b(ShellVar::Xi), b(ShellVar::Eta), -arm.cos());
+            set(b(ShellVar::Xi), b(ShellVar::Xi), -arm_sin);
+            set(b(ShellVar::Xi), b(ShellVar::Eta), -arm_cos);
             set(b(ShellVar::Eta), b(ShellVar::F2), 1.0 / p.spring_stiffness);
             set(b(ShellVar::Eta), b(ShellVar::Rotation), 1.0);
             set(b(ShellVar::Eta), b(ShellVar::ShellGap), -1.0);
-            set(b(ShellVar::Eta), b(ShellVar::Xi), -trailing.sin());
-            set(b(ShellVar::Eta), b(ShellVar::Eta), -trailing.cos());
+            set(b(ShellVar::Eta), b(ShellVar::Xi), -trailing_sin);
+            set(b(ShellVar::Eta), b(ShellVar::Eta), -trailing_cos);
             let spring_col = if modes.spring[shell] {
                 ShellVar::SpringGap
             } else {
