@@ -1,11 +1,14 @@
 //! The analytic Jacobian of the whole step system against central finite differences of its
 //! residual, in several contact-mode combinations (docs/model.md §3-5), on the asperities,
 //! and with the second-order Couette flux; and at each, the step's solve with h eliminated
-//! (docs/model.md §5.5) against the solve of the whole system.
+//! (docs/model.md §5.2) against the solve of the whole system, also with 3 and 6 shells and
+//! with one system reused from assembly to assembly.
 
 use shell_bearing::analysis::{Equilibrium, OperatingPoint};
 use shell_bearing::model::reynolds::CouetteScheme;
-use shell_bearing::model::{ContactModes, Discretisation, OldLevel, ShaftMode, StepInputs};
+use shell_bearing::model::{
+    ContactModes, Discretisation, NodeVar, OldLevel, ShaftMode, StepInputs,
+};
 use shell_bearing::{Bearing, Parameters};
 
 fn next(seed: &mut u64) -> f64 {
@@ -111,6 +114,74 @@ fn analytic_jacobian_matches_central_differences_with_the_second_order_couette_f
         &inputs,
         &ContactModes::all_closed(disc.layout.shells),
     );
+}
+
+#[test]
+fn the_step_without_h_with_other_shell_counts_and_a_reused_system() {
+    // With 3 and 6 shells the blocks outside a group of four are solved by `BandLu`, not by
+    // the interleaved kernels; the asperities touch on two shells, at their ends too.
+    for shells in [3, 6] {
+        let mut bearing = Bearing::new(Parameters {
+            intervals: 12,
+            shells,
+            ..Parameters::paper(120.0)
+        })
+        .unwrap();
+        for _ in 0..150 {
+            bearing.step().unwrap();
+        }
+        let disc = bearing.discretisation().clone();
+        let l = disc.layout;
+        let free = perturbed(bearing.state(), 0x2545_f491_4f6c_dd1d, 1e-2, 0.1);
+        let onset = disc.asperity_contact().onset();
+        let mut touching = free.clone();
+        for shell in [0, shells - 1] {
+            for j in (0..l.nodes).step_by(2) {
+                touching[l.mesh(shell, j, NodeVar::Film)] = 0.5 * onset;
+            }
+        }
+        let inputs = StepInputs {
+            dt: 0.002,
+            bearing_number: 19.0,
+            load: [3.0, 120.0],
+        };
+        let closed = ContactModes::all_closed(shells);
+        let mixed = ContactModes {
+            spring: (0..shells).map(|i| i % 2 == 0).collect(),
+            shell: (0..shells).map(|i| i % 3 != 1).collect(),
+        };
+        let held = ShaftMode::held_at([0.1, -0.2]);
+        // One system through assemblies that touch and do not, in other modes, with the
+        // shaft free and held: each solve the same to the bit as a fresh system's.
+        let mut reused = disc.new_condensed_system();
+        let mut seed = 0x9e37_79b9_7f4a_7c15;
+        let rhs: Vec<f64> = (0..free.len()).map(|_| next(&mut seed)).collect();
+        for (x, modes, shaft) in [
+            (&touching, &closed, &ShaftMode::Free),
+            (&free, &mixed, &held),
+            (&touching, &mixed, &ShaftMode::Free),
+            (&free, &closed, &ShaftMode::Free),
+            (&touching, &closed, &held),
+        ] {
+            same_solution_without_h(&disc, x, &inputs, modes, shaft);
+            let mut fresh = disc.new_condensed_system();
+            let by = |system: &mut shell_bearing::model::condensed::CondensedSystem| {
+                disc.step_jacobian_condensed(x, &inputs, modes, shaft, system);
+                system.factor().unwrap();
+                let mut d = rhs.clone();
+                system.solve(&mut d).unwrap();
+                d
+            };
+            let (again, once) = (by(&mut reused), by(&mut fresh));
+            assert!(
+                again
+                    .iter()
+                    .zip(&once)
+                    .all(|(a, b)| a.to_bits() == b.to_bits()),
+                "N = {shells}, modes {modes:?}, {shaft:?}: a reused system solves otherwise"
+            );
+        }
+    }
 }
 
 /// The analytic Jacobian at `x` against central differences of the residual, to 1e-6

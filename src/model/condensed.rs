@@ -226,6 +226,8 @@ impl<T: Scalar> JacobianTarget<T> for CondensedSystem<T> {
     ) {
         let r = l.kept_local(row.0, row.1);
         if col.1 == NodeVar::Film {
+            // A row reaches h at its node and the two next to it; further would index past
+            // the three slots (a panic in any build, not a wrong entry).
             debug_assert!(
                 col.0 + 1 >= row.0 && col.0 <= row.0 + 1,
                 "h beyond the next node"

@@ -962,10 +962,10 @@ impl Discretisation {
         band
     }
 
-    /// The border rows of the springs' rotation (6) on the film at the shells' ends, the
-    /// third and fourth border rows of `shell`'s block: (row, node of `shell`, ∂/∂h) for the
-    /// rotation of this shell's spring (−h at the trailing edge) and of the next one's (+h
-    /// at the leading edge).
+    /// The entries of eq. (12) on the film at the shells' ends, in the border rows numbered
+    /// by the springs' rotation φ, the third and fourth border rows of `shell`'s block:
+    /// (row, node of `shell`, ∂/∂h) for the row of this shell's spring (−h at the trailing
+    /// edge) and of the next one's (+h at the leading edge).
     pub(super) fn rotation_film_entries(&self, shell: usize) -> [(usize, usize, f64); 2] {
         let l = &self.layout;
         [
