@@ -27,13 +27,17 @@ fn perturbed(state: &[f64], mut seed: u64, relative: f64, floor: f64) -> Vec<f64
         .collect()
 }
 
-/// The paper's l = 120 start-up at J = 12 after 150 steps (with `scheme`), its
-/// discretisation and its old time level there, and the inputs of the step the checks take
-/// (a small sideways load on top of l).
-fn after_150_steps(scheme: CouetteScheme) -> (Bearing, Discretisation, OldLevel, StepInputs) {
+/// The paper's l = 120 start-up at J = 12 after 150 steps (with `scheme` and `shells`
+/// shells), its discretisation and its old time level there, and the inputs of the step the
+/// checks take (a small sideways load on top of l).
+fn after_150_steps(
+    scheme: CouetteScheme,
+    shells: usize,
+) -> (Bearing, Discretisation, OldLevel, StepInputs) {
     let mut bearing = Bearing::new(Parameters {
         intervals: 12,
         couette_scheme: scheme,
+        shells,
         ..Parameters::paper(120.0)
     })
     .unwrap();
@@ -52,7 +56,7 @@ fn after_150_steps(scheme: CouetteScheme) -> (Bearing, Discretisation, OldLevel,
 
 #[test]
 fn analytic_jacobian_matches_central_differences() {
-    let (mut bearing, disc, old, inputs) = after_150_steps(CouetteScheme::Upwind);
+    let (mut bearing, disc, old, inputs) = after_150_steps(CouetteScheme::Upwind, 4);
     bearing.step().unwrap();
     let x = perturbed(bearing.state(), 0x2545_f491_4f6c_dd1d, 1e-2, 0.1);
     let shells = disc.layout.shells;
@@ -105,7 +109,7 @@ fn analytic_jacobian_matches_central_differences_with_the_journal_on_the_asperit
 
 #[test]
 fn analytic_jacobian_matches_central_differences_with_the_second_order_couette_flux() {
-    let (bearing, disc, old, inputs) = after_150_steps(CouetteScheme::SecondOrder);
+    let (bearing, disc, old, inputs) = after_150_steps(CouetteScheme::SecondOrder, 4);
     let x = perturbed(bearing.state(), 0x2545_f491_4f6c_dd1d, 1e-2, 0.1);
     compare(
         &disc,
@@ -121,16 +125,7 @@ fn the_step_without_h_with_other_shell_counts_and_a_reused_system() {
     // With 3 and 6 shells the blocks outside a group of four are solved by `BandLu`, not by
     // the interleaved kernels; the asperities touch on two shells, at their ends too.
     for shells in [3, 6] {
-        let mut bearing = Bearing::new(Parameters {
-            intervals: 12,
-            shells,
-            ..Parameters::paper(120.0)
-        })
-        .unwrap();
-        for _ in 0..150 {
-            bearing.step().unwrap();
-        }
-        let disc = bearing.discretisation().clone();
+        let (bearing, disc, _, inputs) = after_150_steps(CouetteScheme::Upwind, shells);
         let l = disc.layout;
         let free = perturbed(bearing.state(), 0x2545_f491_4f6c_dd1d, 1e-2, 0.1);
         let onset = disc.asperity_contact().onset();
@@ -140,11 +135,6 @@ fn the_step_without_h_with_other_shell_counts_and_a_reused_system() {
                 touching[l.mesh(shell, j, NodeVar::Film)] = 0.5 * onset;
             }
         }
-        let inputs = StepInputs {
-            dt: 0.002,
-            bearing_number: 19.0,
-            load: [3.0, 120.0],
-        };
         let closed = ContactModes::all_closed(shells);
         let mixed = ContactModes {
             spring: (0..shells).map(|i| i % 2 == 0).collect(),

@@ -103,11 +103,6 @@ impl<T: Scalar> CondensedSystem<T> {
         }
     }
 
-    /// Order of the system without h.
-    pub fn order(&self) -> usize {
-        self.kept.order()
-    }
-
     /// Factors the system without h.
     pub fn factor(&mut self) -> Result<(), BorderedError> {
         self.kept.factor()
