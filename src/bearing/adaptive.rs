@@ -37,10 +37,12 @@
 //! whose predictor reaches across, err on the safe side.
 //!
 //! **Contact changes.** A contact whose inequality holds at the start of a step and fails
-//! at its end changes mode inside the step. The step is then shortened, by regula falsi
-//! (Illinois) on the step length from the root of the quadratic through the contact's force
-//! or gap at the state before, the start and the end, until it ends where that force
-//! (touching) or gap (open) is in [−contact_tolerance, 10⁻⁶]: the contact changes mode at
+//! at its end changes mode inside the step. The step is then shortened until it ends where
+//! that force (touching) or gap (open) is in [−contact_tolerance, 10⁻⁶], aiming at the
+//! middle of that band: first at the root of the quadratic through the contact's force or
+//! gap at the state before, the start and the end, then by inverse quadratic interpolation
+//! through the bracket's ends and the point the bracket last moved from (regula falsi with
+//! the Illinois modification where that falls outside the bracket): the contact changes mode at
 //! that boundary, and the next step runs in the new mode from its start, no longer than the
 //! located step (the estimates so far measured the old mode's dynamics; asking for the
 //! proposal instead, the step after a change was rejected 61 times in the l = 65 orbit's
@@ -356,8 +358,9 @@ impl Bearing {
     }
 
     /// Shortens the step of `dt` whose solution (in the workspace) has a contact failing
-    /// inside it, to end where the first such contact changes: regula falsi with the
-    /// Illinois modification on the step length. Leaves the located step's solution in the
+    /// inside it, to end where the first such contact changes: inverse quadratic
+    /// interpolation on the step length, else regula falsi with the Illinois modification
+    /// (docs/performance.md, item 18). Leaves the located step's solution in the
     /// workspace and returns its length and the contact that changes at its end.
     fn locate(&mut self, dt: f64, report: &mut StepReport) -> Result<(f64, usize), Failure> {
         let contacts = 2 * self.shells();
@@ -387,16 +390,31 @@ impl Bearing {
             self.work.contacts_hi = hi;
             return Err(Failure::Infeasible { dt });
         };
-        let (mut za, mut zb) = (lo[target], hi[target]);
+        // The value aimed at: the middle of the band a located step may end in, so that an
+        // estimate a little off either way still ends there (aiming at the switch itself,
+        // half the trials ended just past it).
+        let aim = 0.5 * (EVENT_TOLERANCE - tolerance);
+        // The target's value at the bracket's ends, and the third point the next estimate
+        // interpolates through (the end the bracket last moved from), as (fraction of dt,
+        // value).
+        let mut ends = [(a, lo[target]), (b, hi[target])];
+        let mut third: Option<(f64, f64)>;
+        let before = self.history.first().map(|before| {
+            let closed = contact_mode(&self.modes, target);
+            (
+                -before.dt / dt,
+                contact_value(&self.disc, &before.state, target, closed),
+            )
+        });
         // The first guess: the root of the quadratic through the contact's value at the
         // state before, at the start and at the end of the step (the error of the linear
         // guess is O(h²), of this one O(h³)), where it lies inside the step.
-        let mut guess = self.history.first().and_then(|before| {
-            let closed = contact_mode(&self.modes, target);
-            let z = contact_value(&self.disc, &before.state, target, closed);
-            quadratic_root(before.dt / dt, z, za, zb)
-        });
-        // Which end moved last (Illinois: halve the other end's value when one end stays).
+        let mut guess =
+            before.and_then(|(r, z)| quadratic_root(-r, z - aim, ends[0].1 - aim, ends[1].1 - aim));
+        // The Illinois values: the target's value less `aim` at each end, the one at the end
+        // that stays halved when the other end moves twice in a row.
+        let (mut za, mut zb) = (ends[0].1 - aim, ends[1].1 - aim);
+        // Which end moved last.
         let mut side = 0i8;
         let mut result = Err(Failure::Infeasible { dt });
         for _ in 0..MAX_LOCATE {
@@ -429,8 +447,10 @@ impl Bearing {
                             contact_mode(&self.modes, c),
                         );
                     }
+                    third = Some(ends[0]);
+                    ends[0] = (s, z);
                     a = s;
-                    za = z;
+                    za = z - aim;
                     if side == 1 {
                         zb *= 0.5;
                     }
@@ -449,12 +469,16 @@ impl Bearing {
                     match first(&lo, &hi, a, b) {
                         Some((c, _)) if c != target => {
                             target = c;
-                            za = lo[c];
-                            zb = hi[c];
+                            ends = [(a, lo[c]), (b, hi[c])];
+                            third = None;
+                            za = lo[c] - aim;
+                            zb = hi[c] - aim;
                             side = 0;
                         }
                         Some(_) => {
-                            zb = hi[target];
+                            third = Some(ends[1]);
+                            ends[1] = (s, hi[target]);
+                            zb = hi[target] - aim;
                             if side == -1 {
                                 za *= 0.5;
                             }
@@ -464,11 +488,29 @@ impl Bearing {
                     }
                 }
             }
+            // The next estimate: inverse quadratic interpolation through the bracket's ends
+            // and the third point, where it falls inside the bracket; else Illinois.
+            guess = third.and_then(|third| inverse_quadratic([ends[0], ends[1], third], aim));
+            guess = guess.filter(|&g| g > a && g < b);
         }
         self.work.contacts_lo = lo;
         self.work.contacts_hi = hi;
         result
     }
+}
+
+/// The s at which the quadratic through the three points (s, z) (distinct values z) takes
+/// the value `aim`: inverse quadratic interpolation, as in Brent's method; `None` if the
+/// values are not distinct or the estimate is not finite.
+fn inverse_quadratic(points: [(f64, f64); 3], aim: f64) -> Option<f64> {
+    let [(s0, z0), (s1, z1), (s2, z2)] = points;
+    if z0 == z1 || z1 == z2 || z0 == z2 {
+        return None;
+    }
+    let s = s0 * (aim - z1) * (aim - z2) / ((z0 - z1) * (z0 - z2))
+        + s1 * (aim - z0) * (aim - z2) / ((z1 - z0) * (z1 - z2))
+        + s2 * (aim - z0) * (aim - z1) / ((z2 - z0) * (z2 - z1));
+    s.is_finite().then_some(s)
 }
 
 /// The root in (0, 1) of the quadratic q(s) with q(−r) = `before`, q(0) = `start` > 0 and
@@ -497,4 +539,32 @@ fn quadratic_root(r: f64, before: f64, start: f64, end: f64) -> Option<f64> {
             .min_by(|x, y| x.total_cmp(y))?
     };
     (root > 0.0 && root < 1.0).then_some(root)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inverse_quadratic_interpolation_is_exact_for_a_quadratic_inverse() {
+        // s(z) = 0.3 + 0.2 z − 0.05 z², sampled at three values of z.
+        let s = |z: f64| 0.3 + 0.2 * z - 0.05 * z * z;
+        let points = [-1.0, 0.5, 2.0].map(|z| (s(z), z));
+        for aim in [-0.5, 0.0, 1e-6, 1.5] {
+            let estimate = inverse_quadratic(points, aim).unwrap();
+            assert!((estimate - s(aim)).abs() < 1e-15, "{aim}: {estimate}");
+        }
+        assert_eq!(
+            inverse_quadratic([(0.0, 1.0), (0.5, 1.0), (1.0, -1.0)], 0.0),
+            None
+        );
+    }
+
+    #[test]
+    fn the_quadratic_root_is_the_falling_crossing_inside_the_step() {
+        // q(s) = 1 − 3 s + s² through s = −1, 0, 1: roots (3 ∓ √5)/2, the first inside.
+        let q = |s: f64| 1.0 - 3.0 * s + s * s;
+        let root = quadratic_root(1.0, q(-1.0), q(0.0), q(1.0)).unwrap();
+        assert!((root - (3.0 - 5f64.sqrt()) / 2.0).abs() < 1e-15, "{root}");
+    }
 }

@@ -337,6 +337,10 @@ impl<T: Scalar> BandLu<T> {
     }
 }
 
+/// Right-hand sides [`Interleaved::solve_many`] has room for from the start: the bearing's
+/// blocks have three coupling columns (the film's two and the end force).
+pub const TOGETHER: usize = 3;
+
 /// Lanes of [`Interleaved`]: the four shells of the paper's bearing side by side.
 pub const LANES: usize = 4;
 
@@ -368,7 +372,7 @@ pub struct Interleaved<T = f64> {
     data: Vec<[T; LANES]>,
     pivots: Vec<[usize; LANES]>,
     inverse_diagonal: Vec<[T; LANES]>,
-    /// The right-hand sides side by side.
+    /// The right-hand sides side by side (room for [`TOGETHER`]).
     work: Vec<[T; LANES]>,
 }
 
@@ -384,7 +388,7 @@ impl<T: Scalar> Interleaved<T> {
             data: vec![[T::ZERO; LANES]; n * ld],
             pivots: vec![[0; LANES]; n],
             inverse_diagonal: vec![[T::ZERO; LANES]; n],
-            work: vec![[T::ZERO; LANES]; n],
+            work: Vec::with_capacity(TOGETHER * n),
         }
     }
 
@@ -478,119 +482,175 @@ impl<T: Scalar> Interleaved<T> {
     /// Solves the LANES systems for `b`, the concatenation of their right-hand sides (lane
     /// by lane, n each), in place.
     pub fn solve(&mut self, b: &mut [T]) {
+        self.solve_many::<1>(b);
+    }
+
+    /// Solves the LANES systems for `R` right-hand sides each: `b` is R concatenations as
+    /// [`Interleaved::solve`] takes one, one after the other. The substitutions of the R run
+    /// together, each entry of the factors loaded once for all of them and their chains of
+    /// dependent operations side by side (the three coupling columns of the bearing's blocks
+    /// at each factorisation: 10.2 → 9.0 µs, docs/performance.md item 18); each is the
+    /// arithmetic of a solve of its own. Allocates nothing for R up to [`TOGETHER`].
+    pub fn solve_many<const R: usize>(&mut self, b: &mut [T]) {
         let n = self.n;
-        assert_eq!(b.len(), LANES * n, "right-hand side has the wrong length");
-        for (k, row) in self.work.iter_mut().enumerate() {
-            for (lane, v) in row.iter_mut().enumerate() {
-                *v = b[lane * n + k];
+        assert!(R > 0, "no right-hand side");
+        assert_eq!(
+            b.len(),
+            R * LANES * n,
+            "right-hand sides of the wrong length"
+        );
+        self.work.resize(R * n, [T::ZERO; LANES]);
+        let (work, _) = self.work.as_chunks_mut::<R>();
+        for (k, row) in work.iter_mut().enumerate() {
+            for (q, entries) in row.iter_mut().enumerate() {
+                for (lane, v) in entries.iter_mut().enumerate() {
+                    *v = b[(q * LANES + lane) * n + k];
+                }
             }
         }
+        let factors = (self.kl, self.ku, self.ld, &self.data[..], &self.pivots[..]);
+        let inverse = &self.inverse_diagonal[..];
         // The bearing's blocks by fixed-length kernels.
         match (self.kl, self.kl + self.ku) {
-            (FIXED_LOWER, FIXED_REACH) => self.substitute::<FIXED_LOWER, FIXED_REACH>(),
-            (CONDENSED_LOWER, CONDENSED_REACH) => {
-                self.substitute::<CONDENSED_LOWER, CONDENSED_REACH>()
+            (FIXED_LOWER, FIXED_REACH) => {
+                substitute::<T, FIXED_LOWER, FIXED_REACH, R>(factors, inverse, work)
             }
-            _ => self.substitute::<0, 0>(),
+            (CONDENSED_LOWER, CONDENSED_REACH) => {
+                substitute::<T, CONDENSED_LOWER, CONDENSED_REACH, R>(factors, inverse, work)
+            }
+            _ => substitute::<T, 0, 0, R>(factors, inverse, work),
         }
-        for (k, row) in self.work.iter().enumerate() {
-            for (lane, v) in row.iter().enumerate() {
-                b[lane * n + k] = *v;
+        for (k, row) in work.iter().enumerate() {
+            for (q, entries) in row.iter().enumerate() {
+                for (lane, v) in entries.iter().enumerate() {
+                    b[(q * LANES + lane) * n + k] = *v;
+                }
             }
         }
     }
+}
 
-    /// The forward and back substitutions on `work`. With `KL` = kl and `KV` = kl + ku the
-    /// rows whose reach is the whole band run in fixed-length arrays (which the compiler
-    /// unrolls lane by lane), and the back substitution takes them two at a time (each row
-    /// above read and written once for both: 4.9 → 4.3 µs a solve of the bearing's blocks,
-    /// docs/performance.md); `KV` = 0 runs every row by the general loop. The arithmetic is
-    /// the same either way.
-    #[inline(always)]
-    fn substitute<const KL: usize, const KV: usize>(&mut self) {
-        let (n, kl, ld) = (self.n, self.kl, self.ld);
-        let kv = kl + self.ku;
-        let fixed = KV != 0;
-        let w = &mut self.work;
-        for k in 0..n {
-            let pivots = self.pivots[k];
-            let col = k * ld + kv;
-            if fixed && k + KL < n {
-                // The interchanges with every row written whole (each lane's row read,
-                // changed in one entry in registers and stored), so that the loads after
-                // them are forwarded from the stores.
-                let old = w[k];
-                let mut bk = old;
+/// The factors [`substitute`] reads: kl, ku, the stored column length, the entries and the
+/// pivots of [`Interleaved`].
+type Factors<'a, T> = (usize, usize, usize, &'a [[T; LANES]], &'a [[usize; LANES]]);
+
+/// The forward and back substitutions of [`Interleaved`] on `w`, whose row k holds entry k
+/// of each of the R right-hand sides. With `KL` = kl and `KV` = kl + ku the rows whose reach
+/// is the whole band run in fixed-length arrays (which the compiler unrolls lane by lane),
+/// and the back substitution takes them two at a time (each row above read and written once
+/// for both: 4.9 → 4.3 µs a solve of the bearing's blocks, docs/performance.md); `KV` = 0
+/// runs every row by the general loop. The arithmetic is the same either way.
+#[inline(always)]
+fn substitute<T: Scalar, const KL: usize, const KV: usize, const R: usize>(
+    (kl, ku, ld, data, pivots): Factors<'_, T>,
+    inverse_diagonal: &[[T; LANES]],
+    w: &mut [[[T; LANES]; R]],
+) {
+    let n = w.len();
+    let kv = kl + ku;
+    let fixed = KV != 0;
+    for k in 0..n {
+        let pivots = pivots[k];
+        let col = k * ld + kv;
+        if fixed && k + KL < n {
+            // The interchanges with every row written whole (each lane's row read,
+            // changed in one entry in registers and stored), so that the loads after
+            // them are forwarded from the stores.
+            let old = w[k];
+            let mut bk = old;
+            for q in 0..R {
                 for (lane, &p) in pivots.iter().enumerate() {
-                    bk[lane] = w[p][lane];
+                    bk[q][lane] = w[p][q][lane];
                 }
                 for (lane, &p) in pivots.iter().enumerate() {
                     if p != k {
-                        let mut row = w[p];
-                        row[lane] = old[lane];
-                        w[p] = row;
+                        let mut row = w[p][q];
+                        row[lane] = old[q][lane];
+                        w[p][q] = row;
                     }
                 }
-                w[k] = bk;
-                let m: &[[T; LANES]; KL] = self.data[col + 1..col + 1 + KL]
-                    .try_into()
-                    .expect("KL entries");
-                let t: &mut [[T; LANES]; KL] =
-                    (&mut w[k + 1..k + 1 + KL]).try_into().expect("KL entries");
-                axpy_fixed(t, m, &bk);
-            } else {
-                for (lane, &p) in pivots.iter().enumerate() {
-                    if p != k {
-                        let t = w[k][lane];
-                        w[k][lane] = w[p][lane];
-                        w[p][lane] = t;
-                    }
-                }
-                let bk = w[k];
-                let reach = kl.min(n - 1 - k);
-                axpy_lanes(
-                    &mut w[k + 1..=k + reach],
-                    &self.data[col + 1..=col + reach],
-                    &bk,
-                );
             }
+            w[k] = bk;
+            let m: &[[T; LANES]; KL] = data[col + 1..col + 1 + KL].try_into().expect("KL entries");
+            let t: &mut [[[T; LANES]; R]; KL] =
+                (&mut w[k + 1..k + 1 + KL]).try_into().expect("KL entries");
+            for (t, m) in t.iter_mut().zip(m) {
+                for (t, b) in t.iter_mut().zip(&bk) {
+                    *t = msub(*t, *m, *b);
+                }
+            }
+        } else {
+            for (lane, &p) in pivots.iter().enumerate() {
+                if p != k {
+                    let (above, from_p) = w.split_at_mut(p);
+                    for (a, b) in above[k].iter_mut().zip(from_p[0].iter_mut()) {
+                        std::mem::swap(&mut a[lane], &mut b[lane]);
+                    }
+                }
+            }
+            let bk = w[k];
+            let reach = kl.min(n - 1 - k);
+            axpy_rows(&mut w[k + 1..=k + reach], &data[col + 1..=col + reach], &bk);
         }
-        let scaled = |b: [T; LANES], k: usize| {
-            let mut b = b;
-            for (v, &inverse) in b.iter_mut().zip(&self.inverse_diagonal[k]) {
+    }
+    let scaled = |b: [[T; LANES]; R], k: usize| {
+        let mut b = b;
+        for b in &mut b {
+            for (v, &inverse) in b.iter_mut().zip(&inverse_diagonal[k]) {
                 *v *= inverse;
             }
-            b
-        };
-        let mut k = n;
-        while k > 0 {
-            k -= 1;
-            let col = k * ld + kv;
-            if fixed && k > KV {
-                // Rows k and k − 1 at once: each row above them is read and written once for
-                // both, x_k's term subtracted first and then x_{k−1}'s, as row by row.
-                let upper: &[[T; LANES]; KV] =
-                    self.data[col - KV..col].try_into().expect("KV entries");
-                let next: &[[T; LANES]; KV] = self.data[col - ld - KV..col - ld]
-                    .try_into()
-                    .expect("KV entries");
-                let xk = scaled(w[k], k);
-                w[k] = xk;
-                let xj = scaled(msub(w[k - 1], upper[KV - 1], xk), k - 1);
-                w[k - 1] = xj;
-                let t: &mut [[T; LANES]; KV] =
-                    (&mut w[k - 1 - KV..k - 1]).try_into().expect("KV entries");
-                t[0] = msub(t[0], next[0], xj);
-                for r in 1..KV {
-                    t[r] = msub(msub(t[r], upper[r - 1], xk), next[r], xj);
-                }
-                k -= 1;
-            } else {
-                let bk = scaled(w[k], k);
-                w[k] = bk;
-                let reach = kv.min(k);
-                axpy_lanes(&mut w[k - reach..k], &self.data[col - reach..col], &bk);
+        }
+        b
+    };
+    let mut k = n;
+    while k > 0 {
+        k -= 1;
+        let col = k * ld + kv;
+        if fixed && k > KV {
+            // Rows k and k − 1 at once: each row above them is read and written once for
+            // both, x_k's term subtracted first and then x_{k−1}'s, as row by row.
+            let upper: &[[T; LANES]; KV] = data[col - KV..col].try_into().expect("KV entries");
+            let next: &[[T; LANES]; KV] = data[col - ld - KV..col - ld]
+                .try_into()
+                .expect("KV entries");
+            let xk = scaled(w[k], k);
+            w[k] = xk;
+            let mut below = w[k - 1];
+            for (b, x) in below.iter_mut().zip(&xk) {
+                *b = msub(*b, upper[KV - 1], *x);
             }
+            let xj = scaled(below, k - 1);
+            w[k - 1] = xj;
+            let t: &mut [[[T; LANES]; R]; KV] =
+                (&mut w[k - 1 - KV..k - 1]).try_into().expect("KV entries");
+            for q in 0..R {
+                t[0][q] = msub(t[0][q], next[0], xj[q]);
+            }
+            for r in 1..KV {
+                for q in 0..R {
+                    t[r][q] = msub(msub(t[r][q], upper[r - 1], xk[q]), next[r], xj[q]);
+                }
+            }
+            k -= 1;
+        } else {
+            let bk = scaled(w[k], k);
+            w[k] = bk;
+            let reach = kv.min(k);
+            axpy_rows(&mut w[k - reach..k], &data[col - reach..col], &bk);
+        }
+    }
+}
+
+/// `targets[r][q] −= m[r]·b[q]`, lane by lane, for each of R right-hand sides.
+#[inline(always)]
+fn axpy_rows<T: Scalar, const R: usize>(
+    targets: &mut [[[T; LANES]; R]],
+    m: &[[T; LANES]],
+    b: &[[T; LANES]; R],
+) {
+    for (target, m) in targets.iter_mut().zip(m) {
+        for (t, b) in target.iter_mut().zip(b) {
+            *t = msub(*t, *m, *b);
         }
     }
 }
@@ -683,18 +743,6 @@ fn eliminate_fixed<T: Scalar, const KL: usize>(
             }
         }
         data[base] = top;
-    }
-}
-
-/// [`axpy_lanes`] over `R` rows known at compile time.
-#[inline(always)]
-fn axpy_fixed<T: Scalar, const R: usize>(
-    targets: &mut [[T; LANES]; R],
-    m: &[[T; LANES]; R],
-    b: &[T; LANES],
-) {
-    for (t, m) in targets.iter_mut().zip(m) {
-        *t = msub(*t, *m, *b);
     }
 }
 
@@ -851,6 +899,42 @@ mod tests {
         }
     }
 
+    /// LANES random band matrices of one shape and their interleaved factors.
+    fn random_lanes(
+        n: usize,
+        kl: usize,
+        ku: usize,
+        seed: &mut u64,
+    ) -> (Vec<BandMatrix>, Interleaved) {
+        let matrices: Vec<BandMatrix> =
+            (0..LANES).map(|_| random_band(n, kl, ku, seed).0).collect();
+        let mut lanes = Interleaved::new(n, kl, ku);
+        lanes
+            .factor([&matrices[0], &matrices[1], &matrices[2], &matrices[3]])
+            .unwrap();
+        (matrices, lanes)
+    }
+
+    #[test]
+    fn many_right_hand_sides_together_are_each_solved_alone() {
+        let mut seed = 4321;
+        for &(n, kl, ku) in &[(123, 4, 5), (164, 5, 7), (40, 5, 3), (9, 2, 2)] {
+            let (_, mut lanes) = random_lanes(n, kl, ku, &mut seed);
+            let rhs: Vec<f64> = (0..TOGETHER * LANES * n).map(|_| lcg(&mut seed)).collect();
+            let mut together = rhs.clone();
+            lanes.solve_many::<TOGETHER>(&mut together);
+            for (q, alone) in rhs.chunks_exact(LANES * n).enumerate() {
+                let mut alone = alone.to_vec();
+                lanes.solve(&mut alone);
+                assert_eq!(
+                    together[q * LANES * n..(q + 1) * LANES * n],
+                    alone[..],
+                    "({n}, {kl}, {ku}), right-hand side {q}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn interleaved_lanes_are_the_single_factorisations() {
         let mut seed = 1234;
@@ -866,13 +950,7 @@ mod tests {
             (9, 2, 2),
             (30, 1, 0),
         ] {
-            let matrices: Vec<BandMatrix> = (0..LANES)
-                .map(|_| random_band(n, kl, ku, &mut seed).0)
-                .collect();
-            let mut lanes = Interleaved::new(n, kl, ku);
-            lanes
-                .factor([&matrices[0], &matrices[1], &matrices[2], &matrices[3]])
-                .unwrap();
+            let (matrices, mut lanes) = random_lanes(n, kl, ku, &mut seed);
             let rhs: Vec<f64> = (0..LANES * n).map(|_| lcg(&mut seed)).collect();
             let mut together = rhs.clone();
             lanes.solve(&mut together);

@@ -20,7 +20,7 @@
 //! as a dense vector over the block, possibly shared by several border columns that have the
 //! same entries) and a few rows of P (stored as index/value pairs).
 
-use super::banded::{BandLu, BandMatrix, Interleaved, LANES, SingularMatrix};
+use super::banded::{BandLu, BandMatrix, Interleaved, LANES, SingularMatrix, TOGETHER};
 use super::dense::DenseLu;
 use super::scalar::Scalar;
 use nalgebra::DMatrix;
@@ -160,7 +160,8 @@ pub struct BorderedSystem<T = f64> {
     /// With equal blocks: the factors of each group of [`LANES`] consecutive blocks side by
     /// side (the blocks after the last whole group keep their own in `factors`).
     lanes: Vec<Interleaved<T>>,
-    /// Right-hand sides of one group side by side, for the couplings' solves.
+    /// Right-hand sides of one group side by side, [`TOGETHER`] of them, for the couplings'
+    /// solves.
     lane_rhs: Vec<T>,
     /// Time spent, accumulated while `Some`.
     pub profile: Option<BorderedProfile>,
@@ -200,7 +201,14 @@ impl<T: Scalar> BorderedSystem<T> {
             lanes: (0..groups)
                 .map(|_| Interleaved::new(order, kl, ku))
                 .collect(),
-            lane_rhs: vec![T::ZERO; if groups > 0 { LANES * order } else { 0 }],
+            lane_rhs: vec![
+                T::ZERO;
+                if groups > 0 {
+                    TOGETHER * LANES * order
+                } else {
+                    0
+                }
+            ],
             blocks,
             corner: DMatrix::from_element(border, border, T::ZERO),
             factors,
@@ -254,21 +262,39 @@ impl<T: Scalar> BorderedSystem<T> {
                     w.resize(n, T::ZERO);
                 }
             }
-            for q in 0..couplings {
-                for (lane, block) in b.iter().enumerate() {
-                    let target = &mut self.lane_rhs[lane * n..(lane + 1) * n];
-                    match block.couplings.get(q) {
-                        Some(coupling) => target.copy_from_slice(&coupling.values),
-                        None => target.fill(T::ZERO),
+            // The couplings TOGETHER at a time (the bearing's three in one pass), the rest
+            // one by one.
+            let mut first = 0;
+            while first < couplings {
+                let count = if couplings - first >= TOGETHER {
+                    TOGETHER
+                } else {
+                    1
+                };
+                let rhs = &mut self.lane_rhs[..count * LANES * n];
+                for (q, column) in rhs.chunks_exact_mut(LANES * n).enumerate() {
+                    for (lane, block) in b.iter().enumerate() {
+                        let target = &mut column[lane * n..(lane + 1) * n];
+                        match block.couplings.get(first + q) {
+                            Some(coupling) => target.copy_from_slice(&coupling.values),
+                            None => target.fill(T::ZERO),
+                        }
                     }
                 }
-                lanes.solve(&mut self.lane_rhs);
-                for (lane, block) in b.iter().enumerate() {
-                    if q < block.couplings.len() {
-                        self.solved[g * LANES + lane][q]
-                            .copy_from_slice(&self.lane_rhs[lane * n..(lane + 1) * n]);
+                if count == TOGETHER {
+                    lanes.solve_many::<TOGETHER>(rhs);
+                } else {
+                    lanes.solve(rhs);
+                }
+                for (q, column) in rhs.chunks_exact(LANES * n).enumerate() {
+                    for (lane, block) in b.iter().enumerate() {
+                        if first + q < block.couplings.len() {
+                            self.solved[g * LANES + lane][first + q]
+                                .copy_from_slice(&column[lane * n..(lane + 1) * n]);
+                        }
                     }
                 }
+                first += count;
             }
             lap.add(&mut profile.band_solve);
         }
