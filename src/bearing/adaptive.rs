@@ -40,9 +40,10 @@
 //! at its end changes mode inside the step. The step is then shortened until it ends where
 //! that force (touching) or gap (open) is in [−contact_tolerance, 10⁻⁶], aiming at the
 //! middle of that band: first at the root of the quadratic through the contact's force or
-//! gap at the state before, the start and the end, then by inverse quadratic interpolation
-//! through the bracket's ends and the point the bracket last moved from (regula falsi with
-//! the Illinois modification where that falls outside the bracket): the contact changes mode at
+//! gap at the state before, the start and the end, the second at the inverse quadratic
+//! interpolation through the bracket's ends and the point the bracket moved from, the
+//! others (and any without such an estimate inside the bracket) by regula falsi with the
+//! Illinois modification ([`Bracket`]): the contact changes mode at
 //! that boundary, and the next step runs in the new mode from its start, no longer than the
 //! located step (the estimates so far measured the old mode's dynamics; asking for the
 //! proposal instead, the step after a change was rejected 61 times in the l = 65 orbit's
@@ -73,7 +74,7 @@ const HOLD: f64 = 1.5;
 /// [−contact_tolerance, EVENT_TOLERANCE]; a contact within it at the start of a step may
 /// switch in that step.
 pub const EVENT_TOLERANCE: f64 = 1e-6;
-/// Regula falsi iterations allowed to locate a contact change.
+/// Trials (solves of a shortened step) allowed to locate a contact change.
 const MAX_LOCATE: usize = 40;
 
 impl Bearing {
@@ -358,9 +359,9 @@ impl Bearing {
     }
 
     /// Shortens the step of `dt` whose solution (in the workspace) has a contact failing
-    /// inside it, to end where the first such contact changes: inverse quadratic
-    /// interpolation on the step length, else regula falsi with the Illinois modification
-    /// (docs/performance.md, item 18). Leaves the located step's solution in the
+    /// inside it, to end where the first such contact changes: trials on the step length
+    /// as [`Bracket`] chooses them (docs/performance.md, item 18). Leaves the located
+    /// step's solution in the
     /// workspace and returns its length and the contact that changes at its end.
     fn locate(&mut self, dt: f64, report: &mut StepReport) -> Result<(f64, usize), Failure> {
         let contacts = 2 * self.shells();
@@ -384,44 +385,24 @@ impl Bearing {
                 .map(|c| (c, a + (b - a) * lo[c] / (lo[c] - hi[c])))
                 .min_by(|x, y| x.1.total_cmp(&y.1))
         };
-        let (mut a, mut b) = (0.0, 1.0);
-        let Some((mut target, _)) = first(&lo, &hi, a, b) else {
+        let Some((mut target, _)) = first(&lo, &hi, 0.0, 1.0) else {
             self.work.contacts_lo = lo;
             self.work.contacts_hi = hi;
             return Err(Failure::Infeasible { dt });
         };
-        // The value aimed at: the middle of the band a located step may end in, so that an
-        // estimate a little off either way still ends there (aiming at the switch itself,
-        // half the trials ended just past it).
         let aim = 0.5 * (EVENT_TOLERANCE - tolerance);
-        // The target's value at the bracket's ends, and the third point the next estimate
-        // interpolates through (the end the bracket last moved from), as (fraction of dt,
-        // value).
-        let mut ends = [(a, lo[target]), (b, hi[target])];
-        let mut third: Option<(f64, f64)>;
-        let before = self.history.first().map(|before| {
-            let closed = contact_mode(&self.modes, target);
-            (
-                -before.dt / dt,
-                contact_value(&self.disc, &before.state, target, closed),
-            )
-        });
         // The first guess: the root of the quadratic through the contact's value at the
         // state before, at the start and at the end of the step (the error of the linear
         // guess is O(h²), of this one O(h³)), where it lies inside the step.
-        let mut guess =
-            before.and_then(|(r, z)| quadratic_root(-r, z - aim, ends[0].1 - aim, ends[1].1 - aim));
-        // The Illinois values: the target's value less `aim` at each end, the one at the end
-        // that stays halved when the other end moves twice in a row.
-        let (mut za, mut zb) = (ends[0].1 - aim, ends[1].1 - aim);
-        // Which end moved last.
-        let mut side = 0i8;
+        let guess = self.history.first().and_then(|before| {
+            let closed = contact_mode(&self.modes, target);
+            let z = contact_value(&self.disc, &before.state, target, closed);
+            quadratic_root(before.dt / dt, z - aim, lo[target] - aim, hi[target] - aim)
+        });
+        let mut bracket = Bracket::new(aim, (0.0, lo[target]), (1.0, hi[target]), guess);
         let mut result = Err(Failure::Infeasible { dt });
         for _ in 0..MAX_LOCATE {
-            let s = guess
-                .take()
-                .unwrap_or(a + (b - a) * za / (za - zb))
-                .clamp(a + 1e-6 * (b - a), b - 1e-6 * (b - a));
+            let s = bracket.next();
             let h = s * dt;
             match self.solve_step(h, report, Some(EVENT_TOLERANCE)) {
                 Err(failure) => {
@@ -447,14 +428,7 @@ impl Bearing {
                             contact_mode(&self.modes, c),
                         );
                     }
-                    third = Some(ends[0]);
-                    ends[0] = (s, z);
-                    a = s;
-                    za = z - aim;
-                    if side == 1 {
-                        zb *= 0.5;
-                    }
-                    side = 1;
+                    bracket.short(s, z);
                 }
                 Ok(Solved::Crossing) => {
                     for (c, v) in hi.iter_mut().enumerate() {
@@ -465,33 +439,18 @@ impl Bearing {
                             contact_mode(&self.modes, c),
                         );
                     }
-                    b = s;
-                    match first(&lo, &hi, a, b) {
+                    let a = bracket.ends[0].0;
+                    match first(&lo, &hi, a, s) {
                         Some((c, _)) if c != target => {
+                            // Another contact fails first: the bracket starts again on it.
                             target = c;
-                            ends = [(a, lo[c]), (b, hi[c])];
-                            third = None;
-                            za = lo[c] - aim;
-                            zb = hi[c] - aim;
-                            side = 0;
+                            bracket = Bracket::new(aim, (a, lo[c]), (s, hi[c]), None);
                         }
-                        Some(_) => {
-                            third = Some(ends[1]);
-                            ends[1] = (s, hi[target]);
-                            zb = hi[target] - aim;
-                            if side == -1 {
-                                za *= 0.5;
-                            }
-                            side = -1;
-                        }
+                        Some(_) => bracket.past(s, hi[target]),
                         None => break,
                     }
                 }
             }
-            // The next estimate: inverse quadratic interpolation through the bracket's ends
-            // and the third point, where it falls inside the bracket; else Illinois.
-            guess = third.and_then(|third| inverse_quadratic([ends[0], ends[1], third], aim));
-            guess = guess.filter(|&g| g > a && g < b);
         }
         self.work.contacts_lo = lo;
         self.work.contacts_hi = hi;
@@ -499,8 +458,87 @@ impl Bearing {
     }
 }
 
+/// The bracket of a located contact change: fractions a < b of the step at whose ends the
+/// target contact's value z lies above and below the band a located step ends in, and the
+/// next trial. The trials aim at `aim`, the band's middle: the first at a guess given, the
+/// second at the inverse quadratic interpolation through the bracket's ends and the end it
+/// moved from (Brent's interpolation), the others, and any without such an estimate inside
+/// the bracket, by regula falsi with the Illinois modification. Interpolating at every trial
+/// crawls where the contact's slope vanishes or is infinite at the switch (a grazing
+/// contact): even with Brent's safeguard up to 35 trials on the unit test's contacts,
+/// against 22 this way and 20 by Illinois alone (docs/performance.md, item 18).
+#[derive(Debug, Clone, Copy)]
+struct Bracket {
+    aim: f64,
+    /// (s, z) at the two ends.
+    ends: [(f64, f64); 2],
+    /// The end the bracket moved from at its first move, as (s, z).
+    moved_from: Option<(f64, f64)>,
+    /// Illinois' values: z − aim at each end, the one at the end that stays halved when
+    /// the other moves twice in a row.
+    illinois: [f64; 2],
+    /// Which end moved last: −1 the upper, 1 the lower, 0 neither yet.
+    side: i8,
+    guess: Option<f64>,
+}
+
+impl Bracket {
+    /// The bracket from `lower` (z above the band) to `upper` (z below it), the first trial
+    /// at `guess` where it is given and inside.
+    fn new(aim: f64, lower: (f64, f64), upper: (f64, f64), guess: Option<f64>) -> Self {
+        Bracket {
+            aim,
+            ends: [lower, upper],
+            moved_from: None,
+            illinois: [lower.1 - aim, upper.1 - aim],
+            side: 0,
+            guess,
+        }
+    }
+
+    /// The next trial's fraction of the step, strictly inside the bracket.
+    fn next(&mut self) -> f64 {
+        let [(a, _), (b, _)] = self.ends;
+        let [za, zb] = self.illinois;
+        self.guess
+            .take()
+            .filter(|&g| g > a && g < b)
+            .unwrap_or(a + (b - a) * za / (za - zb))
+            .clamp(a + 1e-6 * (b - a), b - 1e-6 * (b - a))
+    }
+
+    /// A trial at s ended short of the switch, with the value z above the band.
+    fn short(&mut self, s: f64, z: f64) {
+        self.moved(0, (s, z));
+        if self.side == 1 {
+            self.illinois[1] *= 0.5;
+        }
+        self.side = 1;
+    }
+
+    /// A trial at s ended past the switch, with the value z below the band.
+    fn past(&mut self, s: f64, z: f64) {
+        self.moved(1, (s, z));
+        if self.side == -1 {
+            self.illinois[0] *= 0.5;
+        }
+        self.side = -1;
+    }
+
+    /// End `end` moves to `to`; after the bracket's first move, the next trial is
+    /// interpolated.
+    fn moved(&mut self, end: usize, to: (f64, f64)) {
+        let from = std::mem::replace(&mut self.ends[end], to);
+        self.illinois[end] = to.1 - self.aim;
+        if self.moved_from.is_none() {
+            self.moved_from = Some(from);
+            self.guess = inverse_quadratic([self.ends[0], self.ends[1], from], self.aim);
+        }
+    }
+}
+
 /// The s at which the quadratic through the three points (s, z) (distinct values z) takes
-/// the value `aim`: inverse quadratic interpolation, as in Brent's method; `None` if the
+/// the value `aim`: inverse quadratic interpolation, Brent's; `None` if the
 /// values are not distinct or the estimate is not finite.
 fn inverse_quadratic(points: [(f64, f64); 3], aim: f64) -> Option<f64> {
     let [(s0, z0), (s1, z1), (s2, z2)] = points;
@@ -558,6 +596,67 @@ mod tests {
             inverse_quadratic([(0.0, 1.0), (0.5, 1.0), (1.0, -1.0)], 0.0),
             None
         );
+    }
+
+    /// Trials of a [`Bracket`] on z(s), from the ends 0 and 1 and the first guess of
+    /// [`quadratic_root`] through s = −1, 0, 1, until one ends in the band
+    /// [−TOLERANCE, EVENT_TOLERANCE]: their number and where it ended.
+    fn trials(z: impl Fn(f64) -> f64) -> (usize, f64) {
+        const TOLERANCE: f64 = 1e-9;
+        let aim = 0.5 * (EVENT_TOLERANCE - TOLERANCE);
+        let guess = quadratic_root(1.0, z(-1.0) - aim, z(0.0) - aim, z(1.0) - aim);
+        let mut bracket = Bracket::new(aim, (0.0, z(0.0)), (1.0, z(1.0)), guess);
+        for trial in 1..=MAX_LOCATE {
+            let s = bracket.next();
+            let value = z(s);
+            if value > EVENT_TOLERANCE {
+                bracket.short(s, value);
+            } else if value < -TOLERANCE {
+                bracket.past(s, value);
+            } else {
+                return (trial, s);
+            }
+        }
+        (usize::MAX, f64::NAN)
+    }
+
+    #[test]
+    fn a_located_change_ends_in_the_band_after_few_trials_however_the_contact_bends() {
+        // Falling through zero at s0 in (0, 1), with z(0) of order 1e-2 as the model's
+        // forces are: straight, curved either way (exponentials up to e^±10 across the
+        // step), and with a slope that vanishes or is infinite at the root (a grazing
+        // contact: |s − s0|^p, p from 1/2 to 2).
+        let mut worst = (0, 0.0, 0.0);
+        for i in 1..40 {
+            let s0 = i as f64 / 40.0;
+            let mut families: Vec<Box<dyn Fn(f64) -> f64>> =
+                vec![Box::new(move |s| 1e-2 * (s0 - s))];
+            for k in [-10.0, -5.0, -1.0, 1.0, 5.0, 10.0] {
+                families.push(Box::new(move |s: f64| {
+                    1e-2 * ((k * (s0 - s)).exp() - 1.0) / k
+                }));
+            }
+            for p in [0.5, 0.75, 1.5, 2.0] {
+                families.push(Box::new(move |s: f64| {
+                    1e-2 * (s0 - s).signum() * (s0 - s).abs().powf(p)
+                }));
+            }
+            // A straight contact value: the first guess is exact.
+            assert_eq!(trials(&families[0]).0, 1, "s0 = {s0}");
+            for (f, z) in families.iter().enumerate() {
+                let (count, s) = trials(z);
+                assert!(count <= MAX_LOCATE, "s0 = {s0}, family {f}: not located");
+                assert!(s > 0.0 && s < 1.0);
+                if count > worst.0 {
+                    worst = (count, s0, f as f64);
+                }
+            }
+        }
+        eprintln!("most trials: {worst:?}");
+        // Measured: 22 at most (Illinois alone from the same first guess 20; interpolating
+        // at every trial with Brent's safeguard 35). Three quarters of MAX_LOCATE leaves
+        // room before a located step would fail.
+        assert!(worst.0 <= 3 * MAX_LOCATE / 4, "{worst:?}");
     }
 
     #[test]

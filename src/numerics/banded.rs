@@ -388,7 +388,7 @@ impl<T: Scalar> Interleaved<T> {
             data: vec![[T::ZERO; LANES]; n * ld],
             pivots: vec![[0; LANES]; n],
             inverse_diagonal: vec![[T::ZERO; LANES]; n],
-            work: Vec::with_capacity(TOGETHER * n),
+            work: vec![[T::ZERO; LANES]; TOGETHER * n],
         }
     }
 
@@ -490,7 +490,7 @@ impl<T: Scalar> Interleaved<T> {
     /// together, each entry of the factors loaded once for all of them and their chains of
     /// dependent operations side by side (the three coupling columns of the bearing's blocks
     /// at each factorisation: 10.2 → 9.0 µs, docs/performance.md item 18); each is the
-    /// arithmetic of a solve of its own. Allocates nothing for R up to [`TOGETHER`].
+    /// arithmetic of a solve of its own. Allocates nothing for R up to [`TOGETHER`], in a clone too.
     pub fn solve_many<const R: usize>(&mut self, b: &mut [T]) {
         let n = self.n;
         assert!(R > 0, "no right-hand side");
@@ -499,8 +499,10 @@ impl<T: Scalar> Interleaved<T> {
             R * LANES * n,
             "right-hand sides of the wrong length"
         );
-        self.work.resize(R * n, [T::ZERO; LANES]);
-        let (work, _) = self.work.as_chunks_mut::<R>();
+        if self.work.len() < R * n {
+            self.work.resize(R * n, [T::ZERO; LANES]);
+        }
+        let (work, _) = self.work[..R * n].as_chunks_mut::<R>();
         for (k, row) in work.iter_mut().enumerate() {
             for (q, entries) in row.iter_mut().enumerate() {
                 for (lane, v) in entries.iter_mut().enumerate() {
