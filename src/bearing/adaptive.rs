@@ -472,13 +472,11 @@ struct Bracket {
     aim: f64,
     /// (s, z) at the two ends.
     ends: [(f64, f64); 2],
-    /// The end the bracket moved from at its first move, as (s, z).
-    moved_from: Option<(f64, f64)>,
     /// Illinois' values: z − aim at each end, the one at the end that stays halved when
     /// the other moves twice in a row.
     illinois: [f64; 2],
-    /// Which end moved last: −1 the upper, 1 the lower, 0 neither yet.
-    side: i8,
+    /// The end (0 the lower, 1 the upper) that moved last.
+    last_moved: Option<usize>,
     guess: Option<f64>,
 }
 
@@ -489,9 +487,8 @@ impl Bracket {
         Bracket {
             aim,
             ends: [lower, upper],
-            moved_from: None,
             illinois: [lower.1 - aim, upper.1 - aim],
-            side: 0,
+            last_moved: None,
             guess,
         }
     }
@@ -509,29 +506,25 @@ impl Bracket {
 
     /// A trial at s ended short of the switch, with the value z above the band.
     fn short(&mut self, s: f64, z: f64) {
-        self.moved(0, (s, z));
-        if self.side == 1 {
-            self.illinois[1] *= 0.5;
-        }
-        self.side = 1;
+        self.move_end(0, (s, z));
     }
 
     /// A trial at s ended past the switch, with the value z below the band.
     fn past(&mut self, s: f64, z: f64) {
-        self.moved(1, (s, z));
-        if self.side == -1 {
-            self.illinois[0] *= 0.5;
-        }
-        self.side = -1;
+        self.move_end(1, (s, z));
     }
 
-    /// End `end` moves to `to`; after the bracket's first move, the next trial is
-    /// interpolated.
-    fn moved(&mut self, end: usize, to: (f64, f64)) {
+    /// End `end` moves to `to` (Illinois: the other end's value halved when this one moved
+    /// last time too); after the bracket's first move, the next trial is interpolated.
+    fn move_end(&mut self, end: usize, to: (f64, f64)) {
         let from = std::mem::replace(&mut self.ends[end], to);
         self.illinois[end] = to.1 - self.aim;
-        if self.moved_from.is_none() {
-            self.moved_from = Some(from);
+        let first = self.last_moved.is_none();
+        if self.last_moved == Some(end) {
+            self.illinois[1 - end] *= 0.5;
+        }
+        self.last_moved = Some(end);
+        if first {
             self.guess = inverse_quadratic([self.ends[0], self.ends[1], from], self.aim);
         }
     }
