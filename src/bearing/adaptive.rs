@@ -21,7 +21,10 @@
 //! once, every differential unknown being of order one.
 //!
 //! **The controller.** A step with error e ≤ 1 is taken; the next is proposed as
-//! h·0.9·e^(−1/(p+1)) (p = 2, or 1 for θ > ½), at most 4 and at least 0.2 times the step
+//! h·0.9·e^(−1/(p+1)) (p = 2, or 1 for θ > ½), with e in Gustafsson's predictive form
+//! where the error grows (e²/e′, e′ the last step's error scaled to this step's length;
+//! none after a step that changed a contact or followed one, whose estimates lie across
+//! the change), at most 4 and at least 0.2 times the step
 //! asked for, and the step is kept as it was when the proposal is between 1 and 1.5 times it
 //! (so that the carried-over factorisation stays exact and the steps stay equal). A step with
 //! e > 1 is solved again with the proposal. Steps stay within [dt·2^−max_step_cuts, dt_max].
@@ -196,9 +199,18 @@ impl Bearing {
                 // shortest step, `min_step`, still bounds it from below).
                 self.next_step = self.next_step.min(taken);
             }
-            if let Some((e, _)) = error {
-                self.previous_error = Some((e, dt));
-            }
+            // The predictive proposal compares the next error with this one. A located step
+            // has the estimate of the whole step it was shortened from, in the old mode, and
+            // the predictor of the step after a change reaches back across it: compared with
+            // the estimates in the new mode, they read its other error constant as an error
+            // growing fast and shrank the step after the change (docs/performance.md, item
+            // 19). The proposals after both are made from their own errors alone.
+            let changed = report.contact_changes > 0 || self.last.contact_changes > 0;
+            self.previous_error = match error {
+                _ if changed => None,
+                Some((e, _)) => Some((e, dt)),
+                None => self.previous_error,
+            };
             return Ok(());
         }
     }
@@ -575,6 +587,56 @@ fn quadratic_root(r: f64, before: f64, start: f64, end: f64) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::Parameters;
+    use crate::model::system::StepControl;
+
+    /// The proposal of a step `dt` with error `e` and no earlier error to compare with,
+    /// asked for as `desired`: 0.9·e^(−1/3) of the step, unchanged within the hold band.
+    fn plain_proposal(bearing: &Bearing, desired: f64, dt: f64, e: f64) -> f64 {
+        let factor = SAFETY * e.powf(-1.0 / 3.0);
+        let q = dt * factor / desired;
+        let q = if (1.0..HOLD).contains(&q) {
+            1.0
+        } else {
+            q.clamp(MAX_SHRINK, MAX_GROWTH)
+        };
+        (desired * q).clamp(bearing.min_step(), bearing.disc.params.max_time_step)
+    }
+
+    #[test]
+    fn the_steps_after_a_contact_change_are_not_compared_with_the_old_modes_errors() {
+        let mut bearing = Bearing::new(Parameters {
+            step_control: StepControl::Adaptive,
+            ..Parameters::paper(65.0)
+        })
+        .unwrap();
+        let mut checked = 0;
+        // Steps since the last that changed a contact (none yet).
+        let mut since = usize::MAX;
+        while checked < 10 && bearing.time() < 40.0 {
+            let desired = bearing.desired_step();
+            let report = bearing.step_towards(40.0).unwrap();
+            since = if report.contact_changes > 0 {
+                0
+            } else {
+                since.saturating_add(1)
+            };
+            if since <= 1 {
+                // This step's estimate, or the next one's, lies across the change.
+                assert_eq!(bearing.previous_error, None, "at t = {}", bearing.time());
+            }
+            if (1..=2).contains(&since)
+                && report.rejected == 0
+                && let Some(e) = report.error
+            {
+                // The proposal is made from this step's error alone.
+                let expected = plain_proposal(&bearing, desired, report.dt, e);
+                assert_eq!(bearing.next_step, expected, "at t = {}", bearing.time());
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 10, "ten steps after changes checked");
+    }
 
     #[test]
     fn inverse_quadratic_interpolation_is_exact_for_a_quadratic_inverse() {

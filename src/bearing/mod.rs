@@ -375,7 +375,8 @@ pub struct Bearing {
     /// one (no input changed since): the error estimate needs two.
     smooth: usize,
     /// Adaptive steps: the error estimate (in units of the tolerance) and the length of the
-    /// last step that had one.
+    /// last step that had one, for the next proposal to compare with; none when that step
+    /// or the one before it changed a contact (its estimate lies across the change).
     previous_error: Option<(f64, f64)>,
     /// The rates of the differential unknowns at the first state of the smooth stretch
     /// (film storages node by node, zero at the edges, then the shaft's), once its first
