@@ -77,3 +77,38 @@ fn a_detached_copy_attached_again_steps_on_bit_for_bit() {
         assert_eq!(original.contact_changes(), attached.contact_changes());
     }
 }
+
+/// Right after a located contact change and one step later, where the controller does not
+/// compare error estimates (docs/performance.md, item 19), a restored bearing steps on bit
+/// for bit: the snapshot holds how many steps ago the contact changed.
+#[test]
+fn a_bearing_restored_just_after_a_contact_change_steps_on_bit_for_bit() {
+    let mut original = Bearing::new(Parameters {
+        step_control: StepControl::Adaptive,
+        ..Parameters::paper(65.0)
+    })
+    .unwrap();
+    let mut located = 0;
+    while located < 3 {
+        located += original.step_towards(40.0).unwrap().located;
+    }
+    for _ in 0..2 {
+        let mut restored = Bearing::from_bytes(&original.to_bytes()).unwrap();
+        let mut copy = original.detached().attached();
+        let mut reference = original.clone();
+        for b in [&mut reference, &mut restored, &mut copy] {
+            for _ in 0..300 {
+                b.step_towards(40.0).unwrap();
+            }
+        }
+        assert_eq!(bits(&reference), bits(&restored));
+        assert_eq!(bits(&reference), bits(&copy));
+        assert_eq!(reference.steps(), restored.steps());
+        assert_eq!(
+            reference.next_step().to_bits(),
+            restored.next_step().to_bits()
+        );
+        // And once more one step after the change.
+        original.step_towards(40.0).unwrap();
+    }
+}

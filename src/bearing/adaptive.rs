@@ -23,8 +23,9 @@
 //! **The controller.** A step with error e ≤ 1 is taken; the next is proposed as
 //! h·0.9·e^(−1/(p+1)) (p = 2, or 1 for θ > ½), with e in Gustafsson's predictive form
 //! where the error grows (e²/e′, e′ the last step's error scaled to this step's length;
-//! none after a step that changed a contact or followed one, whose estimates lie across
-//! the change), at most 4 and at least 0.2 times the step
+//! not after a step that changed a contact, whose estimate is of the whole step in the old
+//! mode, nor after the step that follows it, whose predictor reaches back across the
+//! change), at most 4 and at least 0.2 times the step
 //! asked for, and the step is kept as it was when the proposal is between 1 and 1.5 times it
 //! (so that the carried-over factorisation stays exact and the steps stay equal). A step with
 //! e > 1 is solved again with the proposal. Steps stay within [dt·2^−max_step_cuts, dt_max].
@@ -79,6 +80,10 @@ const HOLD: f64 = 1.5;
 pub const EVENT_TOLERANCE: f64 = 1e-6;
 /// Trials (solves of a shortened step) allowed to locate a contact change.
 const MAX_LOCATE: usize = 40;
+/// `Bearing::since_change` at which the last error estimate is compared with the next: the
+/// proposals after a step that changed a contact and after the step that follows it are
+/// made from their own errors alone.
+pub(super) const COMPARABLE: usize = 2;
 
 impl Bearing {
     /// The shortest step the controller takes: dt·2^−max_step_cuts.
@@ -199,20 +204,21 @@ impl Bearing {
                 // shortest step, `min_step`, still bounds it from below).
                 self.next_step = self.next_step.min(taken);
             }
-            // The predictive proposal compares the next error with this one. A located step
-            // has the estimate of the whole step it was shortened from, in the old mode, and
-            // the predictor of the step after a change reaches back across it: compared with
-            // the estimates in the new mode, they read its other error constant as an error
-            // growing fast and shrank the step after the change (docs/performance.md, item
-            // 19). The proposals after both are made from their own errors alone.
-            let changed = report.contact_changes > 0 || self.last.contact_changes > 0;
-            self.previous_error = match error {
-                _ if changed => None,
-                Some((e, _)) => Some((e, dt)),
-                None => self.previous_error,
-            };
+            if let Some((e, _)) = error {
+                self.previous_error = Some((e, dt));
+            }
+            self.count_since_change(report);
             return Ok(());
         }
+    }
+
+    /// Counts the step of `report` in `since_change`.
+    pub(super) fn count_since_change(&mut self, report: &StepReport) {
+        self.since_change = if report.contact_changes > 0 {
+            0
+        } else {
+            (self.since_change + 1).min(COMPARABLE)
+        };
     }
 
     /// The step to ask for after a step `dt` taken with error estimate `error` (and the
@@ -226,7 +232,16 @@ impl Bearing {
             return desired;
         };
         let k = (order + 1) as f64;
-        let expected = match self.previous_error {
+        // The last error is compared with this one only if neither its step nor the one
+        // before changed a contact. A located step has the estimate of the whole step it was
+        // shortened from, in the old mode, and the predictor of the step after a change
+        // reaches back across it: compared with the estimates in the new mode, they read its
+        // other error constant as an error growing fast and shrank the step after the change
+        // (docs/performance.md, item 19).
+        let comparable = self
+            .previous_error
+            .filter(|_| self.since_change == COMPARABLE);
+        let expected = match comparable {
             Some((before, h)) if before > 0.0 => {
                 let before = before * (dt / h).powf(k);
                 if e > before { e * e / before } else { e }
@@ -621,15 +636,13 @@ mod tests {
             } else {
                 since.saturating_add(1)
             };
-            if since <= 1 {
-                // This step's estimate, or the next one's, lies across the change.
-                assert_eq!(bearing.previous_error, None, "at t = {}", bearing.time());
-            }
             if (1..=2).contains(&since)
                 && report.rejected == 0
                 && let Some(e) = report.error
             {
-                // The proposal is made from this step's error alone.
+                // The error before this step's is the located step's, of the old mode, or
+                // that of the step after the change, whose predictor reached back across it:
+                // the proposal is made from this step's error alone.
                 let expected = plain_proposal(&bearing, desired, report.dt, e);
                 assert_eq!(bearing.next_step, expected, "at t = {}", bearing.time());
                 checked += 1;

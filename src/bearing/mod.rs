@@ -375,9 +375,12 @@ pub struct Bearing {
     /// one (no input changed since): the error estimate needs two.
     smooth: usize,
     /// Adaptive steps: the error estimate (in units of the tolerance) and the length of the
-    /// last step that had one, for the next proposal to compare with; none when that step
-    /// or the one before it changed a contact (its estimate lies across the change).
+    /// last step that had one.
     previous_error: Option<(f64, f64)>,
+    /// Adaptive steps: how many steps have been taken since the last that changed a contact
+    /// (0: the last one did), counted up to `adaptive::COMPARABLE`, which it also is at the
+    /// start: the controller compares the last error with the next only there.
+    since_change: usize,
     /// The rates of the differential unknowns at the first state of the smooth stretch
     /// (film storages node by node, zero at the edges, then the shaft's), once its first
     /// step is taken.
@@ -456,6 +459,7 @@ impl Bearing {
             next_step: self.next_step,
             smooth: self.smooth,
             previous_error: self.previous_error,
+            since_change: self.since_change,
             slopes: self.slopes.clone(),
         }
     }
@@ -539,6 +543,7 @@ impl Bearing {
             next_step: time_step,
             smooth: 0,
             previous_error: None,
+            since_change: adaptive::COMPARABLE,
             slopes: Vec::with_capacity(slopes),
             state,
             disc,

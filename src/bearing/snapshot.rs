@@ -8,7 +8,9 @@
 //! the original. Version 3 added the journal path and the prescribed flag; version 4 the
 //! adaptive controller's state (the next step, how many earlier states are smooth, the last
 //! error estimate, the slopes at the start of the smooth stretch) and the step report's rejections, location and error estimate; version 5
-//! the sliding work (and, through the parameter table, the asperity contact).
+//! the sliding work (and, through the parameter table, the asperity contact); version 6 the
+//! number of steps since a contact changed (up to 2), which decides whether the controller
+//! compares error estimates.
 
 use super::History;
 use super::step::Linearisation;
@@ -20,7 +22,7 @@ use crate::model::{ContactModes, PARAMETERS, Parameters, StepInputs};
 pub const FORMAT: Format = Format {
     name: "ShellBearing bearing state",
     magic: b"SHBRBRNG",
-    version: 5,
+    version: 6,
 };
 
 fn write_modes(w: &mut Writer, modes: &ContactModes) {
@@ -73,6 +75,7 @@ impl Bearing {
         let (e, h) = self.previous_error.unwrap_or((0.0, 0.0));
         w.f64(e);
         w.f64(h);
+        w.count(self.since_change);
         w.flag(!self.slopes.is_empty());
         if !self.slopes.is_empty() {
             w.f64s(&self.slopes);
@@ -149,6 +152,7 @@ impl Bearing {
         let estimated = r.flag()?;
         let (e, h) = (r.f64()?, r.f64()?);
         bearing.previous_error = estimated.then_some((e, h));
+        bearing.since_change = r.count(super::adaptive::COMPARABLE)?;
         if r.flag()? {
             let l = bearing.disc.layout;
             let slopes = r.f64s(l.shells * l.nodes + 4, "slopes")?;

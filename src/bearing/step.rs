@@ -456,6 +456,7 @@ impl Bearing {
             report.error = Some(self.local_error(dt).0);
         }
         self.commit(dt, report);
+        self.count_since_change(report);
         Ok(())
     }
 
@@ -619,18 +620,13 @@ impl Bearing {
     }
 
     /// The Newton tolerance of a step: `newton_tolerance`, or with adaptive steps a share of
-    /// the local error allowed when that is larger ([`NEWTON_SHARE`]), scaled by the last
-    /// step's error estimate (or, after a step without one, the last estimate made).
+    /// the local error allowed when that is larger ([`NEWTON_SHARE`]).
     fn newton_tolerance(&self) -> f64 {
         let p = &self.disc.params;
         match p.step_control {
             StepControl::Fixed => p.newton_tolerance,
             StepControl::Adaptive => {
-                let error = self
-                    .last
-                    .error
-                    .or(self.previous_error.map(|(e, _)| e))
-                    .map_or(1.0, |e| e.min(1.0));
+                let error = self.previous_error.map_or(1.0, |(e, _)| e.min(1.0));
                 p.newton_tolerance.max(NEWTON_SHARE * p.tolerance * error)
             }
         }

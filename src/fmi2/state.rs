@@ -21,11 +21,12 @@ use super::model::{Experiment, Model};
 use super::variables::{Scalar, VarType};
 
 /// The serialized FMU state's format. Its version counts changes of these fields and of the
-/// model's (5: the bearing model keeps Λ_ref and the journal's weight it was initialised with).
+/// model's (5: the bearing model keeps Λ_ref and the journal's weight it was initialised with;
+/// 6: the bearing's own state counts the steps since a contact changed).
 pub(crate) const FORMAT: Format = Format {
     name: "ShellBearing FMU state",
     magic: b"SHBRFMU2",
-    version: 5,
+    version: 6,
 };
 
 /// A saved FMU state: what an `fmi2FMUstate` points at.
