@@ -253,6 +253,13 @@ impl Bearing {
         } else {
             MAX_GROWTH
         };
+        self.scaled_step(desired, dt, factor)
+    }
+
+    /// The step `dt`·`factor` as the next one to ask for after `desired` was: unchanged
+    /// within the hold band, at most [`MAX_GROWTH`] and at least [`MAX_SHRINK`] times it,
+    /// within the steps' bounds.
+    fn scaled_step(&self, desired: f64, dt: f64, factor: f64) -> f64 {
         let q = dt * factor / desired;
         let q = if (1.0..HOLD).contains(&q) {
             1.0
@@ -605,19 +612,6 @@ mod tests {
     use crate::model::Parameters;
     use crate::model::system::StepControl;
 
-    /// The proposal of a step `dt` with error `e` and no earlier error to compare with,
-    /// asked for as `desired`: 0.9·e^(−1/3) of the step, unchanged within the hold band.
-    fn plain_proposal(bearing: &Bearing, desired: f64, dt: f64, e: f64) -> f64 {
-        let factor = SAFETY * e.powf(-1.0 / 3.0);
-        let q = dt * factor / desired;
-        let q = if (1.0..HOLD).contains(&q) {
-            1.0
-        } else {
-            q.clamp(MAX_SHRINK, MAX_GROWTH)
-        };
-        (desired * q).clamp(bearing.min_step(), bearing.disc.params.max_time_step)
-    }
-
     #[test]
     fn the_steps_after_a_contact_change_are_not_compared_with_the_old_modes_errors() {
         let mut bearing = Bearing::new(Parameters {
@@ -643,7 +637,8 @@ mod tests {
                 // The error before this step's is the located step's, of the old mode, or
                 // that of the step after the change, whose predictor reached back across it:
                 // the proposal is made from this step's error alone.
-                let expected = plain_proposal(&bearing, desired, report.dt, e);
+                // 0.9·e^(−1/3) of the step (within the hold band and the bounds).
+                let expected = bearing.scaled_step(desired, report.dt, SAFETY * e.powf(-1.0 / 3.0));
                 assert_eq!(bearing.next_step, expected, "at t = {}", bearing.time());
                 checked += 1;
             }
