@@ -30,7 +30,10 @@
 //! - the analysis layer (src/analysis), each answer beside the transient it replaces: the
 //!   equilibrium at l = 120, the least damped eigenvalues at l = 65, the threshold load at
 //!   Λ = 19, K and C at 50 frequencies, and a 20 × 20 map of load × speed on 2 cores
-//!   (`--analysis-only` runs this section alone).
+//!   (`--analysis-only` runs this section alone);
+//! - the finite-length film (`--finite-only` runs this section alone): fixed steps of the
+//!   start-up with 8, 16 and 32 axial cells against the long film's, where the time of a
+//!   step goes, and the equilibrium, stability and threshold against the long film's.
 //!
 //! Times are wall-clock on whatever machine runs it; compare ratios from one run.
 
@@ -75,6 +78,9 @@ struct Args {
     /// Run the accuracy-per-cost section only.
     #[arg(long)]
     accuracy_only: bool,
+    /// Run the finite-length film's section only.
+    #[arg(long)]
+    finite_only: bool,
     /// The real-time section's tolerance for adaptive steps (default: the parameter's
     /// default).
     #[arg(long)]
@@ -696,6 +702,118 @@ fn realtime_section(repeats: usize, tolerance: f64) -> (Value, Vec<String>) {
     )
 }
 
+/// The finite-length film's section: fixed steps of the l = 120 start-up (J = 40) with 8,
+/// 16 and 32 axial cells against the long film's, where a step's time goes at 16 cells, and
+/// the equilibrium, the least damped eigenvalues and the threshold against the long film's.
+/// Returns the JSON and the lines.
+fn finite_section(repeats: usize, steps: usize) -> (Value, Vec<String>) {
+    use shell_bearing::model::finite_film::FilmModel;
+    let finite = |cells: usize| Parameters {
+        film_model: FilmModel::Finite,
+        axial_cells: cells,
+        ..paper(40, 4)
+    };
+    let mut lines = vec![format!(
+        "{:<22} {:>12} {:>12} {:>14} {:>18}",
+        "film (J = 40)", "steps/s", "µs a step", "× the long's", "Newton/step, fact."
+    )];
+    let mut json = Vec::new();
+    let long = median(repeats, || {
+        time_steps(Bearing::new(paper(40, 4)).unwrap(), steps)
+    });
+    let long_step = long.seconds / long.steps as f64;
+    let mut rows = vec![("long".to_string(), long)];
+    // The finite film's steps are some 40 times the long film's: a tenth of the steps.
+    let finite_steps = (steps / 10).max(50);
+    for cells in [8, 16, 32] {
+        let run = median(repeats, || {
+            time_steps(Bearing::new(finite(cells)).unwrap(), finite_steps)
+        });
+        rows.push((format!("finite, {cells} cells"), run));
+    }
+    for (name, run) in &rows {
+        let step = run.seconds / run.steps as f64;
+        lines.push(format!(
+            "{name:<22} {:>12.0} {:>12.1} {:>14.1} {:>12.2}, {:.3}",
+            run.per_second(),
+            1e6 * step,
+            step / long_step,
+            run.per_step(run.newton),
+            run.per_step(run.linearisations)
+        ));
+        json.push(json!({
+            "film": name,
+            "steps_per_second": run.per_second(),
+            "ratio_to_long": step / long_step,
+            "newton_per_step": run.per_step(run.newton),
+            "factorisations_per_step": run.per_step(run.linearisations),
+        }));
+    }
+    // Where a step of 16 cells goes.
+    let mut profiled = Bearing::new(finite(16)).unwrap();
+    profiled.set_profiling(true);
+    let start = Instant::now();
+    for _ in 0..finite_steps {
+        profiled.step().expect("profiled step failed");
+    }
+    let total = start.elapsed().as_secs_f64();
+    let p = profiled.profile().expect("profiling is on");
+    let parts = [
+        ("residual", p.residual.as_secs_f64()),
+        ("jacobian_assembly", p.jacobian.as_secs_f64()),
+        ("banded_factorisation", p.bordered.band_factor.as_secs_f64()),
+        ("banded_solves", p.bordered.band_solve.as_secs_f64()),
+        ("schur_complement", p.bordered.schur.as_secs_f64()),
+    ];
+    let mut shares = Map::new();
+    let mut share_line = String::from("a step of 16 cells:");
+    for (name, seconds) in parts {
+        shares.insert(name.into(), json!(seconds / total));
+        share_line.push_str(&format!(" {name} {:.0} %,", 100.0 * seconds / total));
+    }
+    share_line.pop();
+    lines.push(share_line);
+    // The analyses at l = 120 (threshold: in load between l = 10 and 120 at Λ = 19).
+    let mut analyses = Vec::new();
+    for (name, params) in [("long", paper(40, 4)), ("finite, 16 cells", finite(16))] {
+        let point = OperatingPoint::of(&params);
+        let equilibrium = median_seconds(repeats, || {
+            Equilibrium::solve(&params, point).unwrap();
+        });
+        let eq = Equilibrium::solve(&params, point).unwrap();
+        let stability = median_seconds(repeats, || {
+            eq.stability().unwrap();
+        });
+        let threshold_seconds = median_seconds(repeats, || {
+            threshold(
+                &params,
+                point,
+                Varied::Load,
+                10.0,
+                120.0,
+                &ThresholdOptions::default(),
+            )
+            .unwrap();
+        });
+        lines.push(format!(
+            "{name:<22} equilibrium {:.1} ms, stability {:.1} ms, threshold {:.2} s",
+            1e3 * equilibrium,
+            1e3 * stability,
+            threshold_seconds
+        ));
+        analyses.push(json!({
+            "film": name,
+            "equilibrium_seconds": equilibrium,
+            "stability_seconds": stability,
+            "threshold_seconds": threshold_seconds,
+        }));
+    }
+    (
+        json!({ "steps": json, "time_shares_16_cells": shares, "analyses": analyses }),
+        lines,
+    )
+}
+
 /// The accuracy-per-cost section: each scheme at each J. Returns the JSON and the lines.
 fn accuracy_section(repeats: usize) -> (Value, Vec<String>) {
     let reference = reynolds_reference::steady_reynolds(19.0, 3.0, &slider::slider);
@@ -840,6 +958,21 @@ fn main() {
         }
         return;
     }
+    if args.finite_only {
+        let (json, lines) = finite_section(args.repeats, args.steps);
+        if args.json {
+            println!("{}", json!({ "finite": json }));
+        } else {
+            println!(
+                "The finite-length film against the long film, median of {} repeats:",
+                args.repeats
+            );
+            for line in lines {
+                println!("  {line}");
+            }
+        }
+        return;
+    }
     if args.analysis_only {
         let (json, lines) = analysis_section(args.repeats);
         if args.json {
@@ -975,8 +1108,10 @@ fn main() {
         args.tolerance.unwrap_or(Parameters::default().tolerance),
     );
     let (accuracy, accuracy_lines) = accuracy_section(args.repeats);
+    let (finite, finite_lines) = finite_section(args.repeats, args.steps);
     if args.json {
         let summary = json!({
+            "finite": finite,
             "analysis": analysis,
             "realtime": realtime,
             "accuracy": accuracy,
@@ -1068,6 +1203,11 @@ fn main() {
         args.repeats
     );
     for line in &accuracy_lines {
+        println!("  {line}");
+    }
+    println!();
+    println!("The finite-length film against the long film:");
+    for line in &finite_lines {
         println!("  {line}");
     }
     println!();
