@@ -111,7 +111,8 @@ fn inputs(table: &toml::Table, film: FilmModel, cells: i64, load: f64) -> Inputs
         load_newton: Some(load),
         speed: Some(9500.0),
         film: Some(film),
-        axial_cells: Some(cells),
+        // The axial cells are the finite film's (refused with the long film).
+        axial_cells: (film == FilmModel::Finite).then_some(cells),
         ..Inputs::default()
     }
 }

@@ -516,4 +516,11 @@ fn the_finite_film_is_chosen_on_every_subcommand_and_named_in_the_json() {
         message.contains("--axial-cells = 200") && message.contains("from 2 to 128"),
         "{message}"
     );
+    // Axial cells on the long film would be unused: refused, not ignored.
+    let message = fails(&["equilibrium", "--axial-cells", "8"]);
+    assert!(
+        message.contains("--axial-cells = 8 is not used by the long film")
+            && message.contains("--film finite"),
+        "{message}"
+    );
 }

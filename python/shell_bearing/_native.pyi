@@ -14,7 +14,7 @@ arrays, nested objects as dicts. Each takes the design and the operating point t
     film: "long" (the paper's infinitely long film, no side leakage) or "finite" (the
         finite-length film over the design's axial_length: side leakage; docs/model.md §10),
     axial_cells: the finite film's cells across the axial length (2 to the library's
-        maximum) (the command's --film and --axial-cells).
+        maximum; with the finite film only) (the command's --film and --axial-cells).
 
 Not given: the design file's load_x/load_y and speed, else 91.1925 N (l = 120) and
 9500 rad/s (Λ = 19 for the paper's design); the design's film_model and axial_cells, else

@@ -269,6 +269,18 @@ impl Inputs {
                 )
                 .into());
             }
+            if params.film_model == FilmModel::Long {
+                // The long film has no width: cells across it would be silently unused.
+                return Err(InputError::new(
+                    "axial_cells",
+                    cells as f64,
+                    "",
+                    "is not used by the long film, which has no width: give `film` finite \
+                     with it (or a design file's film_model = 1), or leave it out"
+                        .into(),
+                )
+                .into());
+            }
             params.axial_cells = cells as usize;
         }
         let mut setup = Setup {

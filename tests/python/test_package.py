@@ -211,6 +211,8 @@ def test_bad_film_inputs_raise_value_errors_naming_the_argument():
         sb.equilibrium(film=1)
     with pytest.raises(ValueError, match="^`axial_cells` = 1 is not allowed: expected an integer from 2 to "):
         sb.equilibrium(film="finite", axial_cells=1)
+    with pytest.raises(ValueError, match="^`axial_cells` = 8 is not used by the long film"):
+        sb.equilibrium(axial_cells=8)
     with pytest.raises(ValueError, match="^`tilt` needs the finite film \\(`film` finite\\)"):
         sb.coefficients([50.0], tilt=True)
     with pytest.raises(ValueError, match="^`tilt` and `speeds` cannot both be given"):
