@@ -3,6 +3,7 @@
 use super::{Bearing, StepError, StepReport};
 use crate::model::condensed::CondensedSystem;
 use crate::model::contacts::{ActiveSetLoop, LoopEnd, Rule};
+use crate::model::layout::MeshIndex;
 use crate::model::{
     ContactModes, Discretisation, LinearSolver, NodeVar, OldLevel, ShaftMode, StepInputs,
     system::StepControl,
@@ -235,6 +236,19 @@ fn not_positive(v: f64) -> bool {
 /// finite film).
 fn unphysical(disc: &Discretisation, x: &[f64]) -> Option<SolveError> {
     let l = &disc.layout;
+    if let Some(ix) = l.long_mesh() {
+        for shell in 0..l.shells {
+            for j in 0..l.nodes {
+                if not_positive(x[ix.mesh(shell, j, NodeVar::Film)]) {
+                    return Some(SolveError::Film(shell, j));
+                }
+                if not_positive(x[ix.mesh(shell, j, NodeVar::Pressure)]) {
+                    return Some(SolveError::Pressure(shell, j));
+                }
+            }
+        }
+        return None;
+    }
     for shell in 0..l.shells {
         for j in 0..l.nodes {
             if not_positive(disc.thinnest_film(x, shell, j)) {

@@ -135,6 +135,40 @@ pub enum TiltVar {
 /// Unknowns of the tilt (finite film).
 pub const TILT_VARS: usize = 2;
 
+/// How the index of a mesh unknown is found: through the whole [`Layout`], or through
+/// [`LongMesh`], the long film's with its constant [`NODE_VARS`] unknowns a node. Both give
+/// the same indices; the residual's loops are compiled once for each, so that the long film
+/// (`film_model` = long) pays nothing for the finite film's axial pressures in its layout.
+pub trait MeshIndex: Copy {
+    /// Whether the film may have axial pressures and a tilt (the whole layout).
+    const FINITE: bool;
+    /// The global index of `var` at `node` of `shell`, as [`Layout::mesh`].
+    fn mesh(self, shell: usize, node: usize, var: NodeVar) -> usize;
+}
+
+/// The long film's mesh indices, with the constant stride of [`NODE_VARS`] (from
+/// [`Layout::long_mesh`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct LongMesh {
+    nodes: usize,
+}
+
+impl MeshIndex for LongMesh {
+    const FINITE: bool = false;
+    #[inline(always)]
+    fn mesh(self, shell: usize, node: usize, var: NodeVar) -> usize {
+        (shell * self.nodes + node) * NODE_VARS + position(var)
+    }
+}
+
+impl MeshIndex for &Layout {
+    const FINITE: bool = true;
+    #[inline(always)]
+    fn mesh(self, shell: usize, node: usize, var: NodeVar) -> usize {
+        Layout::mesh(self, shell, node, var)
+    }
+}
+
 /// Index arithmetic for N shells of J intervals.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Layout {
@@ -163,6 +197,11 @@ impl Layout {
             axial: axial_cells - 1,
             ..Layout::new(shells, intervals)
         }
+    }
+
+    /// The long film's indices with their constant stride; `None` for the finite film.
+    pub fn long_mesh(&self) -> Option<LongMesh> {
+        (self.axial == 0).then_some(LongMesh { nodes: self.nodes })
     }
 
     /// Whether the film is the finite-length one (axial pressures and tilt).

@@ -27,7 +27,7 @@ use super::contacts::ContactId;
 pub use super::contacts::ContactModes;
 use super::finite_film::{AxialMesh, FilmModel};
 use super::geometry::Geometry;
-use super::layout::{Layout, NodeVar, ShaftVar, ShellVar, TiltVar};
+use super::layout::{Layout, MeshIndex, NodeVar, ShaftVar, ShellVar, TiltVar};
 use super::mesh::Mesh;
 use super::parameters::{Kind, ParameterValue, Parameters};
 use super::reynolds::FilmVar;
@@ -551,19 +551,44 @@ impl Discretisation {
     /// 4σ): where they do not, p_c is zero at every node and the integrals and the beam's
     /// load take the film's excess pressure alone (the same numbers, faster).
     fn touching(&self, x: &[f64], shell: usize) -> bool {
+        match self.layout.long_mesh() {
+            Some(ix) => self.touching_with(ix, x, shell),
+            None => self.touching_with(&self.layout, x, shell),
+        }
+    }
+
+    /// [`Discretisation::touching`] with the mesh indices of `ix`.
+    #[inline]
+    fn touching_with<I: MeshIndex>(&self, ix: I, x: &[f64], shell: usize) -> bool {
         let onset = self.contact.onset();
-        onset > 0.0 && (0..self.layout.nodes).any(|j| self.thinnest_film(x, shell, j) < onset)
+        onset > 0.0
+            && (0..self.layout.nodes).any(|j| {
+                let h = if I::FINITE {
+                    self.thinnest_film(x, shell, j)
+                } else {
+                    x[ix.mesh(shell, j, NodeVar::Film)]
+                };
+                h < onset
+            })
     }
 
     /// ∫(p − 1 + p_c)(sin θ, cos θ)dx on one shell, by the trapezium rule: the force of the
     /// shell on the journal per unit axial length, the film's (eqs. (3)-(4)) and, where the
     /// film is thinner than 4σ, the asperities'.
     pub fn shell_force(&self, x: &[f64], shell: usize) -> [f64; 2] {
-        if self.touching(x, shell) {
+        match self.layout.long_mesh() {
+            Some(ix) => self.shell_force_with(ix, x, shell),
+            None => self.shell_force_with(&self.layout, x, shell),
+        }
+    }
+
+    /// [`Discretisation::shell_force`] with the mesh indices of `ix`.
+    #[inline]
+    fn shell_force_with<I: MeshIndex>(&self, ix: I, x: &[f64], shell: usize) -> [f64; 2] {
+        if self.touching_with(ix, x, shell) {
             self.shell_integral(shell, |j| self.load_pressure(x, shell, j))
         } else {
-            let l = &self.layout;
-            self.shell_integral(shell, |j| x[l.mesh(shell, j, NodeVar::Pressure)] - 1.0)
+            self.shell_integral(shell, |j| x[ix.mesh(shell, j, NodeVar::Pressure)] - 1.0)
         }
     }
 
@@ -599,8 +624,16 @@ impl Discretisation {
 
     /// Σᵢ of [`Discretisation::shell_force`].
     pub fn total_force(&self, x: &[f64]) -> [f64; 2] {
+        match self.layout.long_mesh() {
+            Some(ix) => self.total_force_with(ix, x),
+            None => self.total_force_with(&self.layout, x),
+        }
+    }
+
+    /// [`Discretisation::total_force`] with the mesh indices of `ix`.
+    fn total_force_with<I: MeshIndex>(&self, ix: I, x: &[f64]) -> [f64; 2] {
         (0..self.layout.shells).fold([0.0; 2], |acc, shell| {
-            let f = self.shell_force(x, shell);
+            let f = self.shell_force_with(ix, x, shell);
             [acc[0] + f[0], acc[1] + f[1]]
         })
     }
@@ -633,19 +666,19 @@ impl Discretisation {
         let film = self.film_system(bearing_number);
         old.state.clear();
         old.state.extend_from_slice(state);
-        if self.axial.is_some() {
-            self.finite_old_rates(state, bearing_number, &mut old.axial_rate);
-        } else {
+        if let Some(ix) = l.long_mesh() {
             old.divergence.resize(l.shells * l.nodes, 0.0);
             for (shell, out) in old.divergence.chunks_mut(l.nodes).enumerate() {
                 out[0] = 0.0;
                 out[l.nodes - 1] = 0.0;
                 film.divergences(
-                    |j| state[l.mesh(shell, j, NodeVar::Pressure)],
-                    |j| state[l.mesh(shell, j, NodeVar::Film)],
+                    |j| state[ix.mesh(shell, j, NodeVar::Pressure)],
+                    |j| state[ix.mesh(shell, j, NodeVar::Film)],
                     |j, d| out[j] = d,
                 );
             }
+        } else {
+            self.finite_old_rates(state, bearing_number, &mut old.axial_rate);
         }
         old.force = self.total_force(state);
     }
@@ -780,13 +813,33 @@ impl Discretisation {
         level: Level<'_>,
         out: &mut [f64],
     ) {
+        let inputs = (bearing_number, load, tilt);
+        match self.layout.long_mesh() {
+            Some(ix) => self.evaluate_with(ix, x, inputs, modes, shaft, level, out),
+            None => self.evaluate_with(&self.layout, x, inputs, modes, shaft, level, out),
+        }
+    }
+
+    /// [`Discretisation::evaluate`] with the mesh indices of `ix`, the inputs (Λ, load,
+    /// tilt).
+    #[allow(clippy::too_many_arguments)]
+    fn evaluate_with<I: MeshIndex>(
+        &self,
+        ix: I,
+        x: &[f64],
+        (bearing_number, load, tilt): (f64, [f64; 2], [f64; 2]),
+        modes: &ContactModes,
+        shaft: &ShaftMode,
+        level: Level<'_>,
+        out: &mut [f64],
+    ) {
         let l = &self.layout;
         let nodes = l.nodes;
         let film = self.film_system(bearing_number);
         out.fill(0.0);
         for shell in 0..l.shells {
-            let at = |j, var| x[l.mesh(shell, j, var)];
-            let row = |j, var| l.mesh(shell, j, var);
+            let at = |j, var| x[ix.mesh(shell, j, var)];
+            let row = |j, var| ix.mesh(shell, j, var);
             if self.axial.is_some() {
                 // Eq. (1) across the width and the axial mean pressure.
                 self.finite_film_residual(x, shell, bearing_number, level, out);
@@ -822,7 +875,7 @@ impl Discretisation {
                     - self.rigid_film(x, shell, j);
             }
             // Beam: a(w, u) + ∫u(p − 1 + p_c)dx − f₀u(0) over the free test functions.
-            if self.touching(x, shell) {
+            if self.touching_with(ix, x, shell) {
                 self.beam.residual(
                     at,
                     |j| at(j, NodeVar::Pressure) + self.asperity_pressure(x, shell, j).0,
@@ -837,13 +890,13 @@ impl Discretisation {
                     |j, var, value| out[row(j, var)] += value,
                 );
             }
-            self.shell_border_residual(x, shell, modes, out);
+            self.shell_border_residual(ix, x, shell, modes, out);
         }
         // The shaft: Newton's law (3)-(4), (16)-(17), or the prescribed motion.
         let s = |var| x[l.shaft(var)];
         match shaft {
             ShaftMode::Free => {
-                let force = self.total_force(x);
+                let force = self.total_force_with(ix, x);
                 let gamma = self.params.journal_coefficient;
                 let storage = [
                     s(ShaftVar::X),
@@ -896,8 +949,9 @@ impl Discretisation {
     }
 
     /// The nine border equations of `shell`.
-    fn shell_border_residual(
+    fn shell_border_residual<I: MeshIndex>(
         &self,
+        ix: I,
         x: &[f64],
         shell: usize,
         modes: &ContactModes,
@@ -923,13 +977,13 @@ impl Discretisation {
         let [xi0, eta0] = g.unloaded[shell];
         let dxi = v(shell, ShellVar::Xi) - xi0;
         let deta = v(shell, ShellVar::Eta) - eta0;
-        let touching = self.touching(x, shell);
+        let touching = self.touching_with(ix, x, shell);
         let (moment, radial) = (0..l.nodes).fold((0.0, 0.0), |(m, r), j| {
             let k = shell * l.nodes + j;
             let excess = if touching {
                 self.load_pressure(x, shell, j)
             } else {
-                x[l.mesh(shell, j, NodeVar::Pressure)] - 1.0
+                x[ix.mesh(shell, j, NodeVar::Pressure)] - 1.0
             };
             (
                 m + self.moment_weight[k] * excess,
@@ -943,8 +997,8 @@ impl Discretisation {
         out[row(ShellVar::F1)] = f1 * t.sin_delta + f0 * t.sin_arc - moment;
         out[row(ShellVar::F2)] = f1 + f0 * t.cos_gamma + f3 * t.cos_delta - radial;
         out[row(ShellVar::F3)] = v(next, ShellVar::F2) - v(next, ShellVar::F3) - f0;
-        out[row(ShellVar::Rotation)] = x[l.mesh(prev, 0, NodeVar::Film)]
-            - x[l.mesh(shell, l.nodes - 1, NodeVar::Film)]
+        out[row(ShellVar::Rotation)] = x[ix.mesh(prev, 0, NodeVar::Film)]
+            - x[ix.mesh(shell, l.nodes - 1, NodeVar::Film)]
             - p.step_height
             - g3;
         out[row(ShellVar::Xi)] =
