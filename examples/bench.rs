@@ -32,8 +32,9 @@
 //!   Λ = 19, K and C at 50 frequencies, and a 20 × 20 map of load × speed on 2 cores
 //!   (`--analysis-only` runs this section alone);
 //! - the finite-length film (`--finite-only` runs this section alone): fixed steps of the
-//!   start-up with 8, 16 and 32 axial cells against the long film's, where the time of a
-//!   step goes, and the equilibrium, stability and threshold against the long film's.
+//!   first tenth of the start-up with 8, 16 and 32 axial cells against the long film's on
+//!   the same steps, where the time of a step goes, and the equilibrium, stability and
+//!   threshold against the long film's.
 //!
 //! Times are wall-clock on whatever machine runs it; compare ratios from one run.
 
@@ -702,10 +703,10 @@ fn realtime_section(repeats: usize, tolerance: f64) -> (Value, Vec<String>) {
     )
 }
 
-/// The finite-length film's section: fixed steps of the l = 120 start-up (J = 40) with 8,
-/// 16 and 32 axial cells against the long film's, where a step's time goes at 16 cells, and
-/// the equilibrium, the least damped eigenvalues and the threshold against the long film's.
-/// Returns the JSON and the lines.
+/// The finite-length film's section: fixed steps of the first tenth of the l = 120 start-up
+/// (J = 40) with 8, 16 and 32 axial cells against the long film's on the same steps, where a
+/// step's time goes at 16 cells, and the equilibrium, the least damped eigenvalues and the
+/// threshold against the long film's. Returns the JSON and the lines.
 fn finite_section(repeats: usize, steps: usize) -> (Value, Vec<String>) {
     use shell_bearing::model::finite_film::FilmModel;
     let finite = |cells: usize| Parameters {
@@ -718,13 +719,17 @@ fn finite_section(repeats: usize, steps: usize) -> (Value, Vec<String>) {
         "film (J = 40)", "steps/s", "µs a step", "× the long's", "Newton/step, fact."
     )];
     let mut json = Vec::new();
-    let long = median(repeats, || {
-        time_steps(Bearing::new(paper(40, 4)).unwrap(), steps)
+    // The finite film's steps are some 20 times the long film's: a tenth of the steps, the
+    // long film's over the same ones (the start-up's first steps take more iterations than
+    // its later ones, so both films step through the same part of it).
+    let finite_steps = (steps / 10).max(50);
+    // A tenth of the start-up is a few hundredths of a second of the long film: ten times
+    // the repeats for a median as steady as the finite film's.
+    let long = median(10 * repeats, || {
+        time_steps(Bearing::new(paper(40, 4)).unwrap(), finite_steps)
     });
     let long_step = long.seconds / long.steps as f64;
     let mut rows = vec![("long".to_string(), long)];
-    // The finite film's steps are some 40 times the long film's: a tenth of the steps.
-    let finite_steps = (steps / 10).max(50);
     for cells in [8, 16, 32] {
         let run = median(repeats, || {
             time_steps(Bearing::new(finite(cells)).unwrap(), finite_steps)
