@@ -139,6 +139,27 @@ fn time_steps(mut bearing: Bearing, steps: usize) -> Run {
     run
 }
 
+/// `steps` steps of a bearing of `params` with the profiling clock on: the wall time \[s\]
+/// and the parts of it the profile names, with their seconds.
+fn profiled_steps(params: Parameters, steps: usize) -> (f64, [(&'static str, f64); 5]) {
+    let mut profiled = Bearing::new(params).unwrap();
+    profiled.set_profiling(true);
+    let start = Instant::now();
+    for _ in 0..steps {
+        profiled.step().expect("profiled step failed");
+    }
+    let total = start.elapsed().as_secs_f64();
+    let p = profiled.profile().expect("profiling is on");
+    let parts = [
+        ("residual", p.residual.as_secs_f64()),
+        ("jacobian_assembly", p.jacobian.as_secs_f64()),
+        ("banded_factorisation", p.bordered.band_factor.as_secs_f64()),
+        ("banded_solves", p.bordered.band_solve.as_secs_f64()),
+        ("schur_complement", p.bordered.schur.as_secs_f64()),
+    ];
+    (total, parts)
+}
+
 /// The median run of `repeats`, by time.
 fn median(repeats: usize, mut once: impl FnMut() -> Run) -> Run {
     let mut runs: Vec<Run> = (0..repeats.max(1)).map(|_| once()).collect();
@@ -755,21 +776,7 @@ fn finite_section(repeats: usize, steps: usize) -> (Value, Vec<String>) {
         }));
     }
     // Where a step of 16 cells goes.
-    let mut profiled = Bearing::new(finite(16)).unwrap();
-    profiled.set_profiling(true);
-    let start = Instant::now();
-    for _ in 0..finite_steps {
-        profiled.step().expect("profiled step failed");
-    }
-    let total = start.elapsed().as_secs_f64();
-    let p = profiled.profile().expect("profiling is on");
-    let parts = [
-        ("residual", p.residual.as_secs_f64()),
-        ("jacobian_assembly", p.jacobian.as_secs_f64()),
-        ("banded_factorisation", p.bordered.band_factor.as_secs_f64()),
-        ("banded_solves", p.bordered.band_solve.as_secs_f64()),
-        ("schur_complement", p.bordered.schur.as_secs_f64()),
-    ];
+    let (total, parts) = profiled_steps(finite(16), finite_steps);
     let mut shares = Map::new();
     let mut share_line = String::from("a step of 16 cells:");
     for (name, seconds) in parts {
@@ -1026,21 +1033,7 @@ fn main() {
     }
 
     // Where the time goes: J = 40, the transient.
-    let mut profiled = Bearing::new(paper(40, 4)).unwrap();
-    profiled.set_profiling(true);
-    let start = Instant::now();
-    for _ in 0..args.steps {
-        profiled.step().expect("profiled step failed");
-    }
-    let total = start.elapsed().as_secs_f64();
-    let p = profiled.profile().expect("profiling is on");
-    let parts = [
-        ("residual", p.residual.as_secs_f64()),
-        ("jacobian_assembly", p.jacobian.as_secs_f64()),
-        ("banded_factorisation", p.bordered.band_factor.as_secs_f64()),
-        ("banded_solves", p.bordered.band_solve.as_secs_f64()),
-        ("schur_complement", p.bordered.schur.as_secs_f64()),
-    ];
+    let (total, parts) = profiled_steps(paper(40, 4), args.steps);
     let accounted: f64 = parts.iter().map(|(_, s)| s).sum();
     let mut shares = Map::new();
     for (name, seconds) in parts {
