@@ -464,6 +464,103 @@ fn a_straight_journal_feels_no_moment_from_the_symmetric_film() {
     assert!(m[0].hypot(m[1]) > 1e-3 * scale(&tilted), "{m:?}");
 }
 
+/// The force per unit width f(z_m) on the journal at each axial node of a bearing's state:
+/// Σ over the shells' nodes of ω_j q_{j,m} (sin θ_j, cos θ_j), q = p − 1 + p_c.
+fn force_across_the_width(bearing: &shell_bearing::Bearing) -> Vec<[f64; 2]> {
+    let (disc, x) = (bearing.discretisation(), bearing.state());
+    let axial = disc.axial_mesh().unwrap();
+    (0..=axial.cells())
+        .map(|m| {
+            let mut f = [0.0; 2];
+            for shell in 0..disc.layout.shells {
+                for j in 0..disc.layout.nodes {
+                    let q = disc.axial_pressure(x, shell, j, m) - 1.0
+                        + disc
+                            .asperity_contact()
+                            .pressure(disc.film_at(x, shell, j, m))
+                            .0;
+                    let [sin, cos] = disc.direction(shell, j);
+                    f[0] += disc.mesh.weights[j] * q * sin;
+                    f[1] += disc.mesh.weights[j] * q * cos;
+                }
+            }
+            f
+        })
+        .collect()
+}
+
+#[test]
+fn the_moments_are_the_first_moments_of_the_force_along_the_width() {
+    // The moment about the mid-plane is ∫ z dF(z) over the width, F(z) the force on the
+    // journal between the side −ζ and z: by parts, ζ(F(ζ) + F(−ζ)) − ∫F dz with F(−ζ) = 0,
+    // so (M_x, M_y) = (−(ζF_y(ζ) − ∫F_y dz), ζF_x(ζ) − ∫F_x dz)/(2ζ). F from the force per
+    // unit width by the trapezium rule, cumulatively, and ∫F dz likewise: a second route to
+    // the moments, second order in the axial mesh, against film_moment's ∫ z f dz. Their
+    // difference falls by about 4 when the axial cells double, and F(ζ)/(2ζ) is the force.
+    let tilted = |cells: usize| {
+        let mut bearing = shell_bearing::Bearing::new(shell_bearing::Parameters {
+            intervals: 12,
+            film_model: FilmModel::Finite,
+            axial_cells: cells,
+            tilt_x: 0.3,
+            tilt_y: -0.2,
+            ..shell_bearing::Parameters::paper(120.0)
+        })
+        .unwrap();
+        for _ in 0..100 {
+            bearing.step().unwrap();
+        }
+        bearing
+    };
+    let mut differences = Vec::new();
+    for cells in [8, 16, 32] {
+        let bearing = tilted(cells);
+        let disc = bearing.discretisation();
+        let axial = disc.axial_mesh().unwrap();
+        let zeta = axial.half_width();
+        let f = force_across_the_width(&bearing);
+        let (mut cumulative, mut integral) = ([0.0; 2], [0.0; 2]);
+        for m in 0..axial.cells() {
+            let dz = axial.interval(m);
+            let before = cumulative;
+            for k in 0..2 {
+                cumulative[k] += 0.5 * dz * (f[m][k] + f[m + 1][k]);
+                integral[k] += 0.5 * dz * (before[k] + cumulative[k]);
+            }
+        }
+        let width = 2.0 * zeta;
+        let force = bearing.film_force();
+        for k in 0..2 {
+            assert!(
+                (cumulative[k] / width - force[k]).abs() < 1e-12 * force[0].hypot(force[1]),
+                "{cells} cells: force {k} {} against {}",
+                cumulative[k] / width,
+                force[k]
+            );
+        }
+        let by_parts = [
+            -(zeta * cumulative[1] - integral[1]) / width,
+            (zeta * cumulative[0] - integral[0]) / width,
+        ];
+        let moment = disc.film_moment(bearing.state());
+        let difference = (by_parts[0] - moment[0]).hypot(by_parts[1] - moment[1]);
+        let size = moment[0].hypot(moment[1]);
+        eprintln!("{cells} cells: moment {moment:?}, by parts {by_parts:?}, apart {difference:e}");
+        differences.push(difference / size);
+    }
+    // Measured: 6.6e-2, 1.7e-2 and 4.2e-3 of the moment at 8, 16 and 32 cells (ratios 3.87,
+    // 3.97), both routes tending to the same moment.
+    let finest = differences[differences.len() - 1];
+    assert!(finest < 1e-2, "{differences:?}");
+    for pair in differences.windows(2) {
+        let ratio = pair[0] / pair[1];
+        assert!(
+            (ratio / 4.0 - 1.0).abs() < 0.15,
+            "{differences:?}: ratio {ratio}"
+        );
+    }
+}
+
 #[test]
 fn at_rest_the_finite_film_sits_where_the_long_one_does() {
     // At Λ = 0 the film's pressure is ambient whatever its length: the journal rests on the
