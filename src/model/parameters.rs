@@ -519,7 +519,7 @@ parameter_table! {
         Range::closed(2.0, MAX_AXIAL_CELLS as f64),
         "M, the finite volumes across the axial length (film_model = finite), graded towards the sides.";
     axial_grading: f64 = 4.0, Some("axial_grading"), "", "1", Same, Range::closed(1.0, 100.0),
-        "The ratio of the middle axial interval to those at the sides (film_model = finite), where the pressure falls to ambient in a boundary layer.";
+        "How much finer the axial mesh is at the sides than in the middle (film_model = finite), where the pressure falls to ambient in a boundary layer: the middle interval over the outer ones as the axial cells grow (3.43 at 16 cells for 4).";
     tilt_x: f64 = 0.0, None, "τ_x", "1", Same, Range::closed(-1e3, 1e3),
         "τ_x = ψ_x B/c, the journal's tilt about the x axis as the film change per unit z (film_model = finite; the FMU's input tilt_x in rad).";
     tilt_y: f64 = 0.0, None, "τ_y", "1", Same, Range::closed(-1e3, 1e3),
