@@ -16,7 +16,7 @@
 //! film at θ grows along +(sin θ, cos θ) (docs/model.md §1.1).
 
 use super::finite_film::{AxialMesh, BoundaryFlows, FiniteFilm, XBoundary};
-use super::layout::{NodeVar, ShaftVar, ShellVar, TiltVar};
+use super::layout::{Layout, NodeVar, ShaftVar, ShellVar, TiltVar};
 use super::reynolds::{FilmVar, Part};
 use super::system::{Discretisation, JacobianTarget, Level, Slot, Weights};
 use crate::numerics::Scalar;
@@ -107,24 +107,15 @@ impl Discretisation {
             .map(|(s, w)| s * w)
             .sum();
         let mut out = self.initial_state();
+        copy_long_unknowns(from, x, l, &mut out);
         for shell in 0..l.shells {
             for j in 0..l.nodes {
-                for var in [
-                    NodeVar::Slope,
-                    NodeVar::Deflection,
-                    NodeVar::Pressure,
-                    NodeVar::Film,
-                ] {
-                    out[l.mesh(shell, j, var)] = x[from.mesh(shell, j, var)];
-                }
                 let excess = x[from.mesh(shell, j, NodeVar::Pressure)] - 1.0;
                 for m in 1..=l.axial {
                     out[l.axial_pressure(shell, j, m)] = 1.0 + excess * shape[m] / mean;
                 }
             }
         }
-        let border = from.border_len();
-        out[l.mesh_len()..l.mesh_len() + border].copy_from_slice(&x[from.mesh_len()..]);
         out
     }
 
@@ -138,20 +129,7 @@ impl Discretisation {
             "a long film of the same shells and mesh"
         );
         let mut out = vec![0.0; to.len()];
-        for shell in 0..l.shells {
-            for j in 0..l.nodes {
-                for var in [
-                    NodeVar::Slope,
-                    NodeVar::Deflection,
-                    NodeVar::Pressure,
-                    NodeVar::Film,
-                ] {
-                    out[to.mesh(shell, j, var)] = x[l.mesh(shell, j, var)];
-                }
-            }
-        }
-        let border = to.border_len();
-        out[to.mesh_len()..].copy_from_slice(&x[l.mesh_len()..l.mesh_len() + border]);
+        copy_long_unknowns(l, x, to, &mut out);
         out
     }
 
@@ -491,4 +469,25 @@ impl Discretisation {
             |j, m| self.film_at(x, shell, j, m),
         )
     }
+}
+
+/// Copies the unknowns both films have, from `x` laid out by `from` into `out` laid out by
+/// `to` (one of them the long film's): w', w, p (the axial mean on the finite film) and h
+/// at every node, and the long film's border, 9N + 4 (the tilt is the finite film's alone).
+fn copy_long_unknowns(from: &Layout, x: &[f64], to: &Layout, out: &mut [f64]) {
+    for shell in 0..to.shells {
+        for j in 0..to.nodes {
+            for var in [
+                NodeVar::Slope,
+                NodeVar::Deflection,
+                NodeVar::Pressure,
+                NodeVar::Film,
+            ] {
+                out[to.mesh(shell, j, var)] = x[from.mesh(shell, j, var)];
+            }
+        }
+    }
+    let border = from.border_len().min(to.border_len());
+    out[to.mesh_len()..to.mesh_len() + border]
+        .copy_from_slice(&x[from.mesh_len()..from.mesh_len() + border]);
 }
