@@ -4,7 +4,7 @@
 
 mod fmi_common;
 
-use fmi_common::{Fmu, Status};
+use fmi_common::{Fmu, Instance, Status};
 use shell_bearing::bearing::JournalPath;
 use shell_bearing::model::finite_film::FilmModel;
 use shell_bearing::model::scales::Scales;
@@ -25,27 +25,25 @@ fn finite(scales: &Scales) -> Parameters {
     }
 }
 
+/// Sets `inst` to the finite film of [`finite`] (6 axial cells on J = 12).
+fn finite_film_on(inst: &Instance) {
+    assert_eq!(inst.set_integer("film_model", 1), Status::fmi2OK);
+    assert_eq!(inst.set_integer("axial_cells", 6), Status::fmi2OK);
+    assert_eq!(inst.set_integer("intervals", 12), Status::fmi2OK);
+}
+
 #[test]
 fn the_force_driven_fmu_runs_the_tilted_finite_film_as_the_library_does() {
     let fmu = Fmu::unpack("finite-force", 4, 21);
     let inst = fmu.instantiate("finite", false);
-    assert_eq!(inst.set_integer("film_model", 1), Status::fmi2OK);
-    assert_eq!(inst.set_integer("axial_cells", 6), Status::fmi2OK);
-    assert_eq!(inst.set_integer("intervals", 12), Status::fmi2OK);
+    finite_film_on(&inst);
     assert_eq!(
         inst.set_reals(&[("tilt_x", TILT[0]), ("tilt_y", TILT[1])]),
         Status::fmi2OK
     );
     inst.initialize(0.0, None);
     let (h, n) = (4e-5, 50);
-    for k in 0..n {
-        assert_eq!(
-            inst.step(k as f64 * h, h),
-            Status::fmi2OK,
-            "{:?}",
-            inst.messages()
-        );
-    }
+    inst.run(0.0, h, n);
     let scales = Scales::default();
     let mut bearing = Bearing::new(finite(&scales)).unwrap();
     for k in 1..=n {
@@ -98,9 +96,7 @@ fn the_force_driven_fmu_runs_the_tilted_finite_film_as_the_library_does() {
 fn the_motion_driven_fmu_gives_the_moments_of_the_tilted_finite_film() {
     let fmu = Fmu::unpack_motion("finite-motion");
     let inst = fmu.instantiate("finite", false);
-    assert_eq!(inst.set_integer("film_model", 1), Status::fmi2OK);
-    assert_eq!(inst.set_integer("axial_cells", 6), Status::fmi2OK);
-    assert_eq!(inst.set_integer("intervals", 12), Status::fmi2OK);
+    finite_film_on(&inst);
     let position = [0.0, 1e-5];
     assert_eq!(
         inst.set_reals(&[
@@ -113,14 +109,7 @@ fn the_motion_driven_fmu_gives_the_moments_of_the_tilted_finite_film() {
     );
     inst.initialize(0.0, None);
     let (h, n) = (4e-5, 25);
-    for k in 0..n {
-        assert_eq!(
-            inst.step(k as f64 * h, h),
-            Status::fmi2OK,
-            "{:?}",
-            inst.messages()
-        );
-    }
+    inst.run(0.0, h, n);
     let scales = Scales::default();
     let mut params = finite(&scales);
     [params.initial_x, params.initial_y] = position.map(|p| scales.length_from_si(p));

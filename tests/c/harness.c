@@ -42,25 +42,16 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common.h"
+
 #ifdef _WIN32
 #include <windows.h>
 #else
 #include <dlfcn.h>
 #endif
 
-static int failures = 0;
 static char last_message[4096];
 static char last_warning[4096];
-
-#define CHECK(cond, ...)                                    \
-    do {                                                    \
-        if (!(cond)) {                                      \
-            fprintf(stderr, "FAILED %s:%d: ", __FILE__, __LINE__); \
-            fprintf(stderr, __VA_ARGS__);                   \
-            fprintf(stderr, "\n");                          \
-            failures++;                                     \
-        }                                                   \
-    } while (0)
 
 /* A printf-style logger, as most importers have. */
 static void logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status status,
@@ -72,38 +63,6 @@ static void logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status
     va_end(args);
     if (status == fmi2Warning) memcpy(last_warning, last_message, sizeof last_warning);
     fprintf(stderr, "[%s %d %s] %s\n", instance, (int)status, category, last_message);
-}
-
-static char *read_file(const char *path) {
-    FILE *f = fopen(path, "rb");
-    long n;
-    char *text;
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    text = malloc((size_t)n + 1);
-    if (text && fread(text, 1, (size_t)n, f) != (size_t)n) { free(text); text = NULL; }
-    if (text) text[n] = '\0';
-    fclose(f);
-    return text;
-}
-
-/* The value of attribute `attr` right after `anchor` in the XML (enough for our generator). */
-static int attribute(const char *xml, const char *anchor, const char *attr, char *out, size_t size) {
-    const char *at = strstr(xml, anchor);
-    const char *start, *end;
-    char key[64];
-    if (!at) return 0;
-    snprintf(key, sizeof key, "%s=\"", attr);
-    start = strstr(at, key);
-    if (!start) return 0;
-    start += strlen(key);
-    end = strchr(start, '"');
-    if (!end || (size_t)(end - start) >= size) return 0;
-    memcpy(out, start, (size_t)(end - start));
-    out[end - start] = '\0';
-    return 1;
 }
 
 static fmi2ValueReference vr_of(const char *xml, const char *name) {
