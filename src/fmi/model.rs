@@ -233,3 +233,16 @@ pub trait Model: Clone {
     /// instance's configuration).
     fn decode(&self, r: &mut Reader) -> Result<Self, CodecError>;
 }
+
+/// A log that drops everything, for the unit tests of both fronts.
+#[cfg(test)]
+pub(crate) struct NoLog;
+
+#[cfg(test)]
+impl Log for NoLog {
+    fn log(&self, _: Status, _: &str, _: &str) {}
+    fn enabled(&self, _: &str) -> bool {
+        false
+    }
+    fn warning(&self, _: &str) {}
+}

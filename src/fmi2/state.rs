@@ -39,10 +39,10 @@ pub(crate) fn deserialize<M: Model>(
 mod tests {
     use super::super::functions::Exported;
     use super::super::instance::Instance;
-    use super::super::tests::{NoLog, callbacks};
-    use super::super::variables::{Scalar, VarType};
+    use super::super::tests::callbacks;
     use super::*;
     use crate::codec::layout;
+    use crate::fmi::model::NoLog;
 
     /// [`FORMAT`]'s version and its fields: the version of the bearing snapshot the model's
     /// fields embed, then the kinds of the fields in order, the runs over the bundle's
@@ -62,19 +62,7 @@ mod tests {
         // its coefficients: every optional field of the model is there.
         let model = Exported::instantiate(None, &NoLog).unwrap();
         let mut inst = Instance::new("layout", callbacks(), false, model, "{guid}".into());
-        let table = &inst.template().info().variables;
-        let variables = table.variables().len();
-        let switches = [table.vr("step_control"), table.vr("output_interpolation")];
-        let valid = table.vr("coefficients_valid");
-        inst.set(&switches, &[Scalar::Integer(1), Scalar::Integer(1)])
-            .unwrap();
-        inst.setup_experiment(None, 0.0, None).unwrap();
-        inst.enter_initialization_mode().unwrap();
-        inst.exit_initialization_mode().unwrap();
-        inst.do_step(0.0, 1e-5).unwrap();
-        inst.do_step(1e-5, 1e-6).unwrap();
-        let coefficients = inst.get(&[valid], VarType::Boolean).unwrap();
-        assert_eq!(coefficients, [Scalar::Boolean(true)]);
+        let variables = crate::fmu::into_step_ahead(&mut inst);
         serialize(&inst.sim, inst.guid());
         let found = format!(
             "bearing snapshot {}, {}",

@@ -10,6 +10,7 @@ use std::path::Path;
 use crate::codec::{CodecError, Reader, Writer};
 
 use crate::fmi::ffi::{instance_of, with_instance};
+use crate::fmi::model::NoLog;
 use crate::fmi::variables::{Causality, Scalar, VarType, Variability, Variable, VariableTable};
 use crate::fmi::{Experiment, Log, Model, ModelInfo, Status, StepClock, StepOutcome};
 
@@ -185,15 +186,6 @@ pub(super) fn callbacks() -> fmi2CallbackFunctions {
         step_finished: None,
         component_environment: std::ptr::null_mut(),
     }
-}
-
-pub(super) struct NoLog;
-impl Log for NoLog {
-    fn log(&self, _: Status, _: &str, _: &str) {}
-    fn enabled(&self, _: &str) -> bool {
-        false
-    }
-    fn warning(&self, _: &str) {}
 }
 
 fn instance() -> Instance<Integrator> {

@@ -62,18 +62,8 @@ impl<M: Model> Instance<M> {
 mod tests {
     use super::*;
     use crate::codec::layout;
-    use crate::fmi::Log;
-    use crate::fmi::variables::{Scalar, VarType};
+    use crate::fmi::model::NoLog;
     use crate::fmi3::functions::Exported;
-
-    struct NoLog;
-    impl Log for NoLog {
-        fn log(&self, _: crate::fmi::Status, _: &str, _: &str) {}
-        fn enabled(&self, _: &str) -> bool {
-            false
-        }
-        fn warning(&self, _: &str) {}
-    }
 
     /// [`FORMAT`]'s version and its fields, as FMI 2.0's test has them (V the number of
     /// variables of the flat table).
@@ -96,19 +86,7 @@ mod tests {
         inst.set_structural(0, 6).unwrap();
         inst.set_structural(1, 11).unwrap();
         inst.exit_configuration_mode().unwrap();
-        let table = &inst.template().info().variables;
-        let variables = table.variables().len();
-        let switches = [table.vr("step_control"), table.vr("output_interpolation")];
-        let valid = table.vr("coefficients_valid");
-        inst.set(&switches, &[Scalar::Integer(1), Scalar::Integer(1)])
-            .unwrap();
-        inst.setup_experiment(None, 0.0, None).unwrap();
-        inst.enter_initialization_mode().unwrap();
-        inst.exit_initialization_mode().unwrap();
-        inst.do_step(0.0, 1e-5).unwrap();
-        inst.do_step(1e-5, 1e-6).unwrap();
-        let coefficients = inst.get(&[valid], VarType::Boolean).unwrap();
-        assert_eq!(coefficients, [Scalar::Boolean(true)]);
+        let variables = crate::fmu::into_step_ahead(&mut inst);
         crate::fmi::state::serialize(&inst.sim, inst.guid(), &VERSION);
         let found = format!(
             "bearing snapshot {}, {}",

@@ -1173,3 +1173,26 @@ fn describe_step_error(error: &StepError, start_time: f64, scales: &Scales) -> S
         scales: *scales,
     })
 }
+
+/// Test support for the state formats of both FMI fronts: takes `inst`, instantiated and
+/// configured, into an internal step past the communication point with its coefficients, so
+/// that every optional field of the model's state is there; the number of the table's
+/// variables.
+#[cfg(test)]
+pub(crate) fn into_step_ahead(inst: &mut crate::fmi::instance::Instance<BearingModel>) -> usize {
+    use crate::fmi::variables::{Scalar, VarType};
+    let table = &inst.template().info().variables;
+    let variables = table.variables().len();
+    let switches = [table.vr("step_control"), table.vr("output_interpolation")];
+    let valid = table.vr("coefficients_valid");
+    inst.set(&switches, &[Scalar::Integer(1), Scalar::Integer(1)])
+        .unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    inst.do_step(0.0, 1e-5).unwrap();
+    inst.do_step(1e-5, 1e-6).unwrap();
+    let coefficients = inst.get(&[valid], VarType::Boolean).unwrap();
+    assert_eq!(coefficients, [Scalar::Boolean(true)]);
+    variables
+}
