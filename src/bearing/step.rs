@@ -235,27 +235,23 @@ fn not_positive(v: f64) -> bool {
 /// The first (shell, node) where p or h is not positive (anywhere across the width, on the
 /// finite film).
 fn unphysical(disc: &Discretisation, x: &[f64]) -> Option<SolveError> {
-    let l = &disc.layout;
-    if let Some(ix) = l.long_mesh() {
-        for shell in 0..l.shells {
-            for j in 0..l.nodes {
-                if not_positive(x[ix.mesh(shell, j, NodeVar::Film)]) {
-                    return Some(SolveError::Film(shell, j));
-                }
-                if not_positive(x[ix.mesh(shell, j, NodeVar::Pressure)]) {
-                    return Some(SolveError::Pressure(shell, j));
-                }
-            }
-        }
-        return None;
+    match disc.layout.long_mesh() {
+        Some(ix) => unphysical_with(ix, disc, x),
+        None => unphysical_with(&disc.layout, disc, x),
     }
+}
+
+/// [`unphysical`] with the mesh indices of `ix`.
+fn unphysical_with<I: MeshIndex>(ix: I, disc: &Discretisation, x: &[f64]) -> Option<SolveError> {
+    let l = &disc.layout;
     for shell in 0..l.shells {
         for j in 0..l.nodes {
-            if not_positive(disc.thinnest_film(x, shell, j)) {
+            if not_positive(disc.thinnest_film_with(ix, x, shell, j)) {
                 return Some(SolveError::Film(shell, j));
             }
-            if not_positive(x[l.mesh(shell, j, NodeVar::Pressure)])
-                || (1..=l.axial).any(|m| not_positive(x[l.axial_pressure(shell, j, m)]))
+            if not_positive(x[ix.mesh(shell, j, NodeVar::Pressure)])
+                || (I::FINITE
+                    && (1..=l.axial).any(|m| not_positive(x[l.axial_pressure(shell, j, m)])))
             {
                 return Some(SolveError::Pressure(shell, j));
             }

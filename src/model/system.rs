@@ -562,14 +562,24 @@ impl Discretisation {
     fn touching_with<I: MeshIndex>(&self, ix: I, x: &[f64], shell: usize) -> bool {
         let onset = self.contact.onset();
         onset > 0.0
-            && (0..self.layout.nodes).any(|j| {
-                let h = if I::FINITE {
-                    self.thinnest_film(x, shell, j)
-                } else {
-                    x[ix.mesh(shell, j, NodeVar::Film)]
-                };
-                h < onset
-            })
+            && (0..self.layout.nodes).any(|j| self.thinnest_film_with(ix, x, shell, j) < onset)
+    }
+
+    /// [`Discretisation::thinnest_film`] with the mesh indices of `ix`: h_j itself where the
+    /// film has no width.
+    #[inline]
+    pub(crate) fn thinnest_film_with<I: MeshIndex>(
+        &self,
+        ix: I,
+        x: &[f64],
+        shell: usize,
+        j: usize,
+    ) -> f64 {
+        if I::FINITE {
+            self.thinnest_film(x, shell, j)
+        } else {
+            x[ix.mesh(shell, j, NodeVar::Film)]
+        }
     }
 
     /// ∫(p − 1 + p_c)(sin θ, cos θ)dx on one shell, by the trapezium rule: the force of the
